@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(blast VERSION 0.1.0 LANGUAGES CXX)
+
+# A headless hybrid FVM-SPH blast simulator (Myers et al., Front. Phys. 2024).
+# Every dependency is a Debian 12 package; a missing one stops the configure step with the
+# package name to install (see README.md, "Fresh machine").
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BLAST_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(BLAST_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(BLAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/Dependencies.cmake)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(BLAST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(sim)
+add_subdirectory(tools)
+if(BLAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# The `blast` command: a thin front over the libraries.
