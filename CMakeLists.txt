@@ -16,6 +16,13 @@ endif()
 option(BLAST_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(BLAST_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(BLAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BLAST_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+
+# Hot loops are written to vectorise; -O3 and the CPU's vector width matter for them.
+set(BLAST_OPT_FLAGS -O3)
+if(BLAST_NATIVE)
+  list(APPEND BLAST_OPT_FLAGS -march=native)
+endif()
 
 include(cmake/Dependencies.cmake)
 

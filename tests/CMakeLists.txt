@@ -1,11 +1,19 @@
 # Catch2 tests, registered with CTest and labelled (unit, regression, ...).
+# Each room has its own tests/<room>/CMakeLists.txt calling blast_add_test().
 include(Catch)
 add_library(blast_test_main OBJECT test_main.cpp)
 target_link_libraries(blast_test_main PUBLIC Catch2::Catch2)
 
-# blast_add_test(NAME LABEL sources...)
+# blast_add_test(NAME LABEL sources...): one executable, each TEST_CASE a CTest test.
 function(blast_add_test name label)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:blast_test_main>)
   target_link_libraries(${name} PRIVATE blast_sim Catch2::Catch2)
+  target_compile_definitions(${name} PRIVATE BLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
 endfunction()
+
+foreach(room riemann scene fvm run reference sph tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+    add_subdirectory(${room})
+  endif()
+endforeach()

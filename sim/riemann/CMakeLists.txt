@@ -1,0 +1,1 @@
+target_sources(blast_sim PRIVATE exact.cpp hllc.cpp)
