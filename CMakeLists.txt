@@ -19,7 +19,9 @@ option(BLAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(BLAST_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 
 # Hot loops are written to vectorise; -O3 and the CPU's vector width matter for them.
-set(BLAST_OPT_FLAGS -O3)
+# No fused multiply-adds: contraction would make the x and y sweeps round differently and break
+# the bit-for-bit x/y symmetry that the tests check.
+set(BLAST_OPT_FLAGS -O3 -ffp-contract=off)
 if(BLAST_NATIVE)
   list(APPEND BLAST_OPT_FLAGS -march=native)
 endif()

@@ -10,3 +10,5 @@ foreach(room riemann scene fvm run reference sph)
     add_subdirectory(${room})
   endif()
 endforeach()
+
+add_subdirectory(io)

@@ -1,0 +1,26 @@
+// The scene's initial state on the grid: ambient gas plus regions (half-planes, boxes, circular
+// charges). A cell cut by a region's edge gets the area-weighted mix of the states that cover it
+// (conserved variables averaged over subsamples x subsamples points), as the paper does for the
+// charge (Myers et al. 2024, sec. 5; Pyro2's Sedov set-up sub-samples 4 x 4).
+#pragma once
+
+#include "eos/ideal_gas.hpp"
+#include "fvm/grid.hpp"
+#include "scene/scene.hpp"
+
+namespace blast {
+
+/// The grid of a scene's domain with the solver's ghost cells.
+[[nodiscard]] GridGeometry make_geometry(const Scene& scene);
+
+/// The gas state of a region (its pressure computed from `energy` when given).
+[[nodiscard]] Primitive region_state(const Region& region, double gamma);
+
+/// The state at a point: the last region containing it, else the ambient gas.
+[[nodiscard]] Primitive state_at(const Scene& scene, double x, double y);
+
+/// Fills the interior cells of `fields` with the scene's initial state (ghosts are left alone).
+void set_initial_conditions(const Scene& scene, const GridGeometry& geometry,
+                            ConservedFields& fields);
+
+}  // namespace blast

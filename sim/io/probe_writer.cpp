@@ -1,0 +1,68 @@
+// See probe_writer.hpp.
+#include "io/probe_writer.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "run/probes.hpp"
+
+namespace blast {
+
+std::array<double, 2> ProbeWriter::blast_center(const Scene& scene) {
+  if (scene.probes.center) return *scene.probes.center;
+  for (const Region& r : scene.regions) {
+    if (r.shape == RegionShape::circle) return r.center;
+  }
+  return {0.5 * (scene.domain.x_min + scene.domain.x_max),
+          0.5 * (scene.domain.y_min + scene.domain.y_max)};
+}
+
+ProbeWriter::ProbeWriter(const std::filesystem::path& csv_path, const Scene& scene)
+    : path_(csv_path),
+      out_(csv_path, std::ios::trunc),
+      center_(blast_center(scene)),
+      every_steps_(std::max<long>(1, static_cast<long>(scene.probes.every_steps))) {
+  if (!out_) throw std::runtime_error("cannot write " + csv_path.string());
+  out_.precision(17);
+}
+
+void ProbeWriter::on_start(const RunView&) {
+  out_ << "time,step,dt,dt_limit,wall_seconds,mass,momentum_x,momentum_y,energy,peak_density,"
+          "peak_density_radius,shock_radius\n";
+}
+
+void ProbeWriter::write_row(const RunView& view) {
+  if (view.step == last_row_step_) return;
+  last_row_step_ = view.step;
+  const Totals totals = view.simulation.totals();
+  double peak = 0.0, peak_radius = 0.0, shock = 0.0;
+  if (auto grid = view.simulation.grid()) {
+    const PeakDensity p = peak_density(*grid->geometry, *grid->conserved, center_);
+    peak = p.density;
+    peak_radius = p.radius;
+    const RadialProfile profile = radial_density_profile(*grid->geometry, *grid->conserved,
+                                                         center_, grid->geometry->dx);
+    shock = shock_radius(profile, view.scene.ambient.density);
+  }
+  out_ << view.time << ',' << view.step << ',' << view.dt << ',' << to_string(view.limit) << ','
+       << view.wall_seconds << ',' << totals.mass << ',' << totals.momentum_x << ','
+       << totals.momentum_y << ',' << totals.energy << ',' << peak << ',' << peak_radius << ','
+       << shock << '\n';
+}
+
+void ProbeWriter::on_step(const RunView& view) {
+  if (view.step % every_steps_ == 0) write_row(view);
+}
+
+void ProbeWriter::on_output(const RunView& view) {
+  write_row(view);
+  out_.flush();
+}
+
+void ProbeWriter::on_finish(const RunView& view, const RunOutcome&) {
+  write_row(view);
+  out_.flush();
+  if (!out_) throw std::runtime_error("writing " + path_.string() + " failed");
+}
+
+}  // namespace blast

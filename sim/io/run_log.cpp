@@ -1,0 +1,76 @@
+// See run_log.hpp.
+#include "io/run_log.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <sstream>
+
+#include "io/run_directory.hpp"
+
+#ifndef BLAST_CODE_VERSION
+#define BLAST_CODE_VERSION "unknown"
+#endif
+#ifndef BLAST_BUILD_FLAGS
+#define BLAST_BUILD_FLAGS ""
+#endif
+
+namespace blast {
+
+std::string code_version() { return BLAST_CODE_VERSION; }
+
+std::string build_description() {
+  std::ostringstream out;
+  out << "g++ " << __VERSION__ << ", flags " << BLAST_BUILD_FLAGS;
+  return out.str();
+}
+
+RunLog::RunLog(std::filesystem::path path, std::vector<std::string> observer_names)
+    : path_(std::move(path)), observer_names_(std::move(observer_names)) {}
+
+std::string RunLog::header(const RunView& view) const {
+  std::ostringstream out;
+  char host[256] = "?";
+  ::gethostname(host, sizeof host - 1);
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  out << "scene        " << view.scene.name << " (" << view.scene.source_path << ")\n"
+      << "description  " << view.scene.description << "\n"
+      << "started      " << date << " on " << host << "\n"
+      << "code         " << code_version() << "\n"
+      << "build        " << build_description() << "\n"
+      << "threads      " << omp_get_max_threads() << " (OpenMP)\n"
+      << "method       " << view.simulation.method_name() << "\n";
+  for (const PlanItem& item : view.simulation.plan()) {
+    out << "  " << item.what << ": " << item.detail << "\n";
+  }
+  out << "observers   ";
+  for (const auto& n : observer_names_) out << " " << n;
+  out << "\n";
+  return out.str();
+}
+
+void RunLog::on_start(const RunView& view) {
+  write_file_atomically(path_, header(view) + "status       running\n");
+}
+
+void RunLog::on_finish(const RunView& view, const RunOutcome& outcome) {
+  std::ostringstream out;
+  out.precision(9);
+  out << header(view);
+  out << "status       "
+      << (outcome.completed ? "completed" : outcome.failure.empty() ? "stopped" : "FAILED") << "\n"
+      << "final time   " << view.time << " after " << view.step << " steps\n"
+      << "wall time    " << view.wall_seconds << " s\n";
+  if (!outcome.failure.empty()) out << "failure      " << outcome.failure << "\n";
+  out << "counters\n";
+  for (const auto& [what, value] : view.simulation.counters()) {
+    out << "  " << what << ": " << value << "\n";
+  }
+  write_file_atomically(path_, out.str());
+}
+
+}  // namespace blast

@@ -1,0 +1,37 @@
+// The stand-alone finite-volume method as a Simulation (paper section 3.1: "FVM only").
+#pragma once
+
+#include <memory>
+
+#include "fvm/ctu_solver.hpp"
+#include "run/simulation.hpp"
+#include "scene/scene.hpp"
+
+namespace blast {
+
+class FvmSimulation final : public Simulation {
+ public:
+  /// Builds the grid and the solver from the scene and sets the initial state.
+  explicit FvmSimulation(const Scene& scene);
+
+  [[nodiscard]] std::string method_name() const override { return "fvm"; }
+  [[nodiscard]] const IdealGas& gas() const override { return solver_.gas(); }
+  [[nodiscard]] double stable_time_step() override;
+  void advance(double dt) override;
+  [[nodiscard]] std::optional<std::string> health_problem() const override;
+  [[nodiscard]] Totals totals() const override;
+  [[nodiscard]] std::optional<GridView> grid() const override;
+  [[nodiscard]] std::vector<PlanItem> plan() const override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+
+  [[nodiscard]] CtuSolver& solver() { return solver_; }
+  [[nodiscard]] const CtuSolver& solver() const { return solver_; }
+
+ private:
+  CtuSolver solver_;
+};
+
+/// Grid totals of the interior cells, times the cell area.
+[[nodiscard]] Totals grid_totals(const GridGeometry& geometry, const ConservedFields& fields);
+
+}  // namespace blast

@@ -1,0 +1,45 @@
+// Observers of a run: the probe writer, the progress line, and later the renderer and the HDF5
+// writer. The run loop calls them; they read the simulation and never change it. Only the
+// observers a scene asks for are constructed (see tools/, run assembly).
+#pragma once
+
+#include <string>
+
+#include "run/simulation.hpp"
+#include "run/time_control.hpp"
+#include "scene/scene.hpp"
+
+namespace blast {
+
+/// Everything an observer may look at, at one moment of the run.
+struct RunView {
+  const Scene& scene;
+  const Simulation& simulation;
+  double time = 0.0;
+  long step = 0;       ///< steps taken so far
+  double dt = 0.0;     ///< the last step (0 before the first)
+  StepLimit limit = StepLimit::stable;
+  double wall_seconds = 0.0;  ///< since the loop started
+};
+
+/// How the run ended.
+struct RunOutcome {
+  bool completed = false;     ///< reached the end time
+  std::string failure;        ///< non-empty when the numerics failed (what, where, step, time)
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// Before the first step (time 0 or the restart time).
+  virtual void on_start(const RunView&) {}
+  /// After every step.
+  virtual void on_step(const RunView&) {}
+  /// At every output time (and at the start).
+  virtual void on_output(const RunView&) {}
+  /// Once, at the end, whatever the outcome.
+  virtual void on_finish(const RunView&, const RunOutcome&) {}
+};
+
+}  // namespace blast

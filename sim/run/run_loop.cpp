@@ -1,0 +1,69 @@
+// See run_loop.hpp.
+#include "run/run_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace blast {
+
+TimeControl make_time_control(const Scene& scene) {
+  return TimeControl(scene.time, scene.fvm.first_step_factor, scene.fvm.max_dt_growth,
+                     OutputSchedule(scene.output, scene.time.end_time));
+}
+
+RunSummary run_simulation(const Scene& scene, Simulation& simulation,
+                          const std::vector<std::unique_ptr<Observer>>& observers) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+
+  TimeControl time_control = make_time_control(scene);
+  double time = 0.0;
+  long step = 0;
+  StepChoice last{};
+  auto view = [&] {
+    return RunView{scene, simulation, time, step, last.dt, last.limit, wall()};
+  };
+
+  RunSummary summary;
+  for (const auto& o : observers) o->on_start(view());
+  for (const auto& o : observers) o->on_output(view());
+
+  const double end = scene.time.end_time;
+  while (time < end && step < scene.time.max_steps) {
+    const double stable = simulation.stable_time_step();
+    if (!(stable > 0.0) || !std::isfinite(stable)) {
+      std::ostringstream why;
+      why << "the stable time step is " << stable << " at step " << step << ", time " << time;
+      summary.outcome.failure = why.str();
+      break;
+    }
+    const StepChoice choice = time_control.next(time, step, stable);
+    simulation.advance(choice.dt);
+    time_control.taken(choice);
+    last = choice;
+    ++step;
+    time = choice.lands_on_output ? time_control.schedule().next_after(time) : time + choice.dt;
+    if (auto problem = simulation.health_problem()) {
+      std::ostringstream why;
+      why.precision(9);
+      why << "non-physical state after step " << step << " (time " << time << ", dt "
+          << choice.dt << "): " << *problem;
+      summary.outcome.failure = why.str();
+      break;
+    }
+    for (const auto& o : observers) o->on_step(view());
+    if (choice.lands_on_output) {
+      for (const auto& o : observers) o->on_output(view());
+    }
+  }
+  summary.outcome.completed = summary.outcome.failure.empty() && time >= end;
+  summary.time = time;
+  summary.steps = step;
+  summary.wall_seconds = wall();
+  for (const auto& o : observers) o->on_finish(view(), summary.outcome);
+  return summary;
+}
+
+}  // namespace blast

@@ -1,0 +1,15 @@
+// The subcommands of `blast`, each registered on the CLI11 app by its own file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace blast::tools {
+
+/// Adds `blast run SCENE [--set k=v]... [--plan] [--output DIR] [--quiet]`; returns a callback
+/// that runs it and gives the process exit code.
+void add_run_command(CLI::App& app, int& exit_code);
+
+/// Adds `blast scene-help [--markdown]`.
+void add_scene_help_command(CLI::App& app);
+
+}  // namespace blast::tools

@@ -1,0 +1,123 @@
+// `blast run SCENE`: parse and validate the scene, assemble only the modules and observers it
+// asks for, prepare the run directory (or just print the plan), and run.
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "io/probe_writer.hpp"
+#include "io/run_directory.hpp"
+#include "io/run_log.hpp"
+#include "run/fvm_simulation.hpp"
+#include "run/progress.hpp"
+#include "run/run_loop.hpp"
+#include "scene/scene_error.hpp"
+#include "scene/scene_parser.hpp"
+
+namespace blast::tools {
+namespace {
+
+struct RunOptions {
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  std::string output_root;
+  bool plan_only = false;
+  bool quiet = false;
+};
+
+std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
+  switch (scene.method) {
+    case Method::fvm:
+      return std::make_unique<FvmSimulation>(scene);
+  }
+  throw std::logic_error("unknown method");
+}
+
+std::string describe_outputs(const Scene& scene, const std::filesystem::path& dir,
+                             const TimeControl& time_control) {
+  std::ostringstream out;
+  out << "run directory " << dir.string() << "/\n"
+      << "  scene.toml, scene.resolved.toml, log.txt\n";
+  if (scene.probes.enabled) {
+    out << "  probes.csv (every " << scene.probes.every_steps << " steps and at outputs)\n";
+  }
+  const auto& times = time_control.schedule().times();
+  out << "output times  " << times.size() << " (";
+  for (std::size_t k = 0; k < times.size() && k < 6; ++k) out << (k ? ", " : "") << times[k];
+  if (times.size() > 6) out << ", ...";
+  out << ")\n";
+  return out.str();
+}
+
+int run(const RunOptions& options) {
+  Scene scene;
+  try {
+    scene = load_scene(options.scene_path, options.overrides);
+  } catch (const SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const std::filesystem::path root =
+      options.output_root.empty() ? scene.output.directory : options.output_root;
+  if (options.plan_only) {
+    auto simulation = make_simulation(scene);
+    std::cout << "scene " << scene.name << " (" << scene.source_path << ")\n"
+              << "method " << simulation->method_name() << ", end time "
+              << scene.time.end_time << "\n";
+    for (const PlanItem& item : simulation->plan()) {
+      std::cout << "  " << item.what << ": " << item.detail << "\n";
+    }
+    std::cout << describe_outputs(scene, root / scene.name, make_time_control(scene));
+    return 0;
+  }
+  try {
+    const RunDirectory dir = RunDirectory::prepare(scene, options.output_root);
+    dir.write_scene(scene);
+    auto simulation = make_simulation(scene);
+
+    std::vector<std::unique_ptr<Observer>> observers;
+    if (scene.probes.enabled) {
+      observers.push_back(std::make_unique<ProbeWriter>(dir.file("probes.csv"), scene));
+    }
+    if (scene.output.progress && !options.quiet) {
+      observers.push_back(std::make_unique<ProgressObserver>(std::cerr));
+    }
+    std::vector<std::string> names;
+    for (const auto& o : observers) names.push_back(o->name());
+    observers.insert(observers.begin(), std::make_unique<RunLog>(dir.file("log.txt"), names));
+
+    const RunSummary summary = run_simulation(scene, *simulation, observers);
+    if (!summary.outcome.failure.empty()) {
+      std::cerr << "error: " << scene.name << ": " << summary.outcome.failure << "\n";
+      write_file_atomically(dir.file("failure.txt"), summary.outcome.failure + "\n");
+      return 3;
+    }
+    if (!options.quiet) {
+      std::cerr << "wrote " << dir.path().string() << "/\n";
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<RunOptions>();
+  auto* command = app.add_subcommand("run", "Simulate a scene");
+  command->add_option("scene", options->scene_path, "Scene file (TOML), e.g. scenes/sod-x.toml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--set", options->overrides,
+                      "Override a scene key: section.key=value (TOML value), repeatable");
+  command->add_option("--output", options->output_root,
+                      "Folder for run directories (default: the scene's output.directory)");
+  command->add_flag("--plan", options->plan_only,
+                    "Print the assembled run (modules, grid, memory, outputs) without simulating");
+  command->add_flag("--quiet,-q", options->quiet, "No progress line");
+  command->callback([options, &exit_code] { exit_code = run(*options); });
+}
+
+}  // namespace blast::tools
