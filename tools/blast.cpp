@@ -1,6 +1,7 @@
 // blast: simulate strong blast waves with a hybrid FVM-SPH method (Myers et al. 2024) and
 // render them headless. See README.md.
 #include <iostream>
+#include <memory>
 
 #include "commands.hpp"
 #include "scene/scene_help.hpp"
@@ -10,9 +11,10 @@ namespace blast::tools {
 void add_scene_help_command(CLI::App& app) {
   auto* command = app.add_subcommand("scene-help", "Print every scene key with its type, default, "
                                                    "unit and meaning");
-  auto* markdown = command->add_flag("--markdown", "Markdown tables (as in the README)");
+  auto markdown = std::make_shared<bool>(false);
+  command->add_flag("--markdown", *markdown, "Markdown tables (as in the README)");
   command->callback([markdown] {
-    std::cout << (markdown->count() ? scene_reference_markdown() : scene_reference_text());
+    std::cout << (*markdown ? scene_reference_markdown() : scene_reference_text());
   });
 }
 

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "fvm/reconstruction.hpp"
 #include "riemann/exact.hpp"
@@ -103,6 +104,11 @@ CtuSolver::CtuSolver(const GridGeometry& geometry, const BoundarySet& boundaries
   if (geometry_.ghost_cells < 4) {
     throw std::invalid_argument("the CTU scheme needs at least 4 ghost cells");
   }
+  if (geometry_.nx < geometry_.ghost_cells || geometry_.ny < geometry_.ghost_cells) {
+    // Ghost cells are filled from the first ng interior cells of each side.
+    throw std::invalid_argument("the grid needs at least as many cells per axis as ghost cells (" +
+                                std::to_string(geometry_.ghost_cells) + ")");
+  }
   riemann_flux_ = params_.riemann == RiemannSolverKind::exact ? &exact_flux : &hllc_flux;
   const std::size_t n = geometry_.size();
   conserved_.resize(n);
@@ -185,13 +191,18 @@ void CtuSolver::compute_flattening() {
   flatten_axis(1, q.velocity_x, flattening_x_, {{2 - ng, g.nx + ng - 2}, all_y});
   flatten_axis(g.stride(), q.velocity_y, flattening_y_, {all_x, {2 - ng, g.ny + ng - 2}});
   // xi = min(xi_x(i), xi_x(upstream in x), xi_y(j), xi_y(upstream in y)); upstream is the side
-  // of higher pressure, the side the shock comes from.
+  // of higher pressure, the side the shock comes from. On a tie both neighbours count, so that
+  // mirrored flows are flattened alike.
   const std::ptrdiff_t sy = g.stride();
+  auto upstream = [&](const CellField& xi, std::size_t k, std::ptrdiff_t s) {
+    const double high = q.pressure[k + s], low = q.pressure[k - s];
+    if (high > low) return xi[k + s];
+    if (low > high) return xi[k - s];
+    return std::min(xi[k + s], xi[k - s]);
+  };
   for_cells(g, {3 - ng, g.nx + ng - 3}, {3 - ng, g.ny + ng - 3}, [&](int, int, std::size_t k) {
-    const std::ptrdiff_t ux = q.pressure[k + 1] > q.pressure[k - 1] ? 1 : -1;
-    const std::ptrdiff_t uy = q.pressure[k + sy] > q.pressure[k - sy] ? sy : -sy;
-    flattening_[k] = std::min(std::min(flattening_x_[k], flattening_x_[k - ux]),
-                              std::min(flattening_y_[k], flattening_y_[k - uy]));
+    flattening_[k] = std::min(std::min(flattening_x_[k], upstream(flattening_x_, k, 1)),
+                              std::min(flattening_y_[k], upstream(flattening_y_, k, sy)));
   });
 }
 

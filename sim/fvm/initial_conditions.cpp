@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace blast {
 namespace {
@@ -94,50 +95,99 @@ Primitive region_state(const Region& region, double gamma) {
   return {region.state.density, region.state.velocity_x, region.state.velocity_y, pressure};
 }
 
-Primitive state_at(const Scene& scene, double x, double y) {
-  for (auto r = scene.regions.rbegin(); r != scene.regions.rend(); ++r) {
-    if (contains(*r, x, y)) return region_state(*r, scene.gamma);
+/// Index of the last region containing the point, -1 for the ambient gas.
+int containing_region(const Scene& scene, double x, double y) {
+  for (int r = static_cast<int>(scene.regions.size()) - 1; r >= 0; --r) {
+    if (contains(scene.regions[static_cast<std::size_t>(r)], x, y)) return r;
   }
-  return ambient_state(scene);
+  return -1;
 }
+
+Primitive state_at(const Scene& scene, double x, double y) {
+  const int r = containing_region(scene, x, y);
+  return r < 0 ? ambient_state(scene) : region_state(scene.regions[static_cast<std::size_t>(r)], scene.gamma);
+}
+
+namespace {
+
+/// Fraction of a cell covered by each state: index 0 the ambient gas, r + 1 region r. A region
+/// wholly covering the cell takes it from everything below; cells cut by an edge above that are
+/// sub-sampled. Samples are counted, so the result does not depend on the order in which they
+/// are visited: a transposed or mirrored scene gives bit-identical cells.
+std::vector<double> cell_fractions(const Scene& scene, const Rect& cell) {
+  std::vector<double> fractions(scene.regions.size() + 1, 0.0);
+  int samples = 0;
+  std::size_t uniform = 0;
+  for (std::size_t r = 0; r < scene.regions.size(); ++r) {
+    const Coverage coverage = classify(scene.regions[r], cell);
+    if (coverage == Coverage::inside) {
+      uniform = r + 1;
+      samples = 0;
+    } else if (coverage == Coverage::cut) {
+      samples = std::max(samples, scene.regions[r].subsamples);
+    }
+  }
+  if (samples == 0) {
+    fractions[uniform] = 1.0;
+    return fractions;
+  }
+  std::vector<int> counts(fractions.size(), 0);
+  const double width = cell.x1 - cell.x0, height = cell.y1 - cell.y0;
+  for (int b = 0; b < samples; ++b) {
+    for (int a = 0; a < samples; ++a) {
+      const double x = cell.x0 + (a + 0.5) * width / samples;
+      const double y = cell.y0 + (b + 0.5) * height / samples;
+      ++counts[static_cast<std::size_t>(containing_region(scene, x, y) + 1)];
+    }
+  }
+  const double total = static_cast<double>(samples) * samples;
+  for (std::size_t r = 0; r < counts.size(); ++r) fractions[r] = counts[r] / total;
+  return fractions;
+}
+
+Rect cell_rect(const GridGeometry& g, int i, int j) {
+  return {g.x_min + i * g.dx, g.x_min + (i + 1) * g.dx, g.y_min + j * g.dy,
+          g.y_min + (j + 1) * g.dy};
+}
+
+}  // namespace
 
 void set_initial_conditions(const Scene& scene, const GridGeometry& g, ConservedFields& fields) {
   const IdealGas gas{scene.gamma};
+  const std::size_t states = scene.regions.size() + 1;
+
+  // 1. The area each region actually covers on this grid, so that a region given by its energy
+  //    deposits exactly that energy (not the energy of the ideal circle).
+  std::vector<double> covered(states, 0.0);
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::vector<double> f = cell_fractions(scene, cell_rect(g, i, j));
+      for (std::size_t r = 0; r < states; ++r) covered[r] += f[r] * g.cell_area();
+    }
+  }
+
+  // 2. The conserved state of the ambient gas and of each region.
+  std::vector<Conserved> state(states);
+  state[0] = gas.to_conserved(ambient_state(scene));
+  for (std::size_t r = 1; r < states; ++r) {
+    const Region& region = scene.regions[r - 1];
+    Primitive q = region_state(region, scene.gamma);
+    if (region.energy && covered[r] > 0.0) q.pressure = (scene.gamma - 1.0) * *region.energy / covered[r];
+    state[r] = gas.to_conserved(q);
+  }
+
+  // 3. Each cell: the mix of the states covering it, weighted by area.
 #pragma omp parallel for schedule(dynamic, 4)
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
-      const Rect cell{g.x_min + i * g.dx, g.x_min + (i + 1) * g.dx, g.y_min + j * g.dy,
-                      g.y_min + (j + 1) * g.dy};
-      // The topmost region that covers the whole cell decides it, unless a region above it cuts
-      // the cell, in which case the cell is sub-sampled.
-      int samples = 0;
-      Primitive uniform = ambient_state(scene);
-      for (const Region& r : scene.regions) {
-        const Coverage coverage = classify(r, cell);
-        if (coverage == Coverage::inside) {
-          uniform = region_state(r, scene.gamma);
-          samples = 0;
-        } else if (coverage == Coverage::cut) {
-          samples = std::max(samples, r.subsamples);
-        }
-      }
+      const std::vector<double> f = cell_fractions(scene, cell_rect(g, i, j));
       Conserved u{};
-      if (samples == 0) {
-        u = gas.to_conserved(uniform);
-      } else {
-        for (int b = 0; b < samples; ++b) {
-          for (int a = 0; a < samples; ++a) {
-            const double x = cell.x0 + (a + 0.5) * g.dx / samples;
-            const double y = cell.y0 + (b + 0.5) * g.dy / samples;
-            const Conserved s = gas.to_conserved(state_at(scene, x, y));
-            u.density += s.density;
-            u.momentum_x += s.momentum_x;
-            u.momentum_y += s.momentum_y;
-            u.energy += s.energy;
-          }
-        }
-        const double inv = 1.0 / (samples * samples);
-        u = {u.density * inv, u.momentum_x * inv, u.momentum_y * inv, u.energy * inv};
+      for (std::size_t r = 0; r < states; ++r) {
+        if (f[r] == 0.0) continue;
+        u.density += f[r] * state[r].density;
+        u.momentum_x += f[r] * state[r].momentum_x;
+        u.momentum_y += f[r] * state[r].momentum_y;
+        u.energy += f[r] * state[r].energy;
       }
       const std::size_t k = g.index(i, j);
       fields.density[k] = u.density;

@@ -16,10 +16,15 @@ namespace blast {
 /// The gas state of a region (its pressure computed from `energy` when given).
 [[nodiscard]] Primitive region_state(const Region& region, double gamma);
 
+/// Index of the last region containing the point, -1 for the ambient gas.
+[[nodiscard]] int containing_region(const Scene& scene, double x, double y);
+
 /// The state at a point: the last region containing it, else the ambient gas.
 [[nodiscard]] Primitive state_at(const Scene& scene, double x, double y);
 
 /// Fills the interior cells of `fields` with the scene's initial state (ghosts are left alone).
+/// A region given by its `energy` gets the pressure that puts exactly that internal energy into
+/// the area it covers on this grid (plus the kinetic energy of its velocity, if any).
 void set_initial_conditions(const Scene& scene, const GridGeometry& geometry,
                             ConservedFields& fields);
 

@@ -123,11 +123,13 @@ struct TracedFaceStates {
       add_wave(faces.high_face_left, m, 0.5 * dt_over_dx * (lambda[3] - lambda[m]) * beta[m]);
     }
   }
-  // Low face: reference wave u - c; add back the waves that move left.
+  // Low face: reference wave u - c; add back the waves that move left. A standing wave
+  // (lambda = 0) is added back on both faces: it then gives exactly q -/+ slope / 2 on each, and
+  // the tracing stays mirror-symmetric (Pyro2 takes lambda < 0 here, which is not).
   const double lambda_min = std::min(lambda[0], 0.0);
   faces.low_face_right = reference(-0.5 * (1.0 + dt_over_dx * lambda_min));
   for (int m = 0; m < 4; ++m) {
-    if (lambda[m] < 0.0) {
+    if (lambda[m] <= 0.0) {
       add_wave(faces.low_face_right, m, 0.5 * dt_over_dx * (lambda[0] - lambda[m]) * beta[m]);
     }
   }

@@ -54,14 +54,12 @@ double shock_radius(const RadialProfile& profile, double ambient_density) {
   const std::size_t peak =
       static_cast<std::size_t>(std::max_element(rho.begin(), rho.end()) - rho.begin());
   if (rho[peak] < 1.01 * ambient_density) return 0.0;
-  const double half = ambient_density + 0.5 * (rho[peak] - ambient_density);
-  for (std::size_t b = peak + 1; b < rho.size(); ++b) {
-    if (rho[b] <= half) {
-      const double t = (rho[b - 1] - half) / (rho[b - 1] - rho[b]);
-      return profile.radius[b - 1] + t * (profile.radius[b] - profile.radius[b - 1]);
-    }
-  }
-  return profile.radius.back();
+  if (peak == 0 || peak + 1 >= rho.size()) return profile.radius[peak];
+  // Vertex of the parabola through (peak - 1, peak, peak + 1), equally spaced bins.
+  const double below = rho[peak - 1], at = rho[peak], above = rho[peak + 1];
+  const double curvature = below - 2.0 * at + above;
+  const double offset = curvature < 0.0 ? 0.5 * (below - above) / curvature : 0.0;
+  return profile.radius[peak] + offset * (profile.radius[peak + 1] - profile.radius[peak]);
 }
 
 }  // namespace blast

@@ -28,9 +28,13 @@ struct PeakDensity {
 [[nodiscard]] PeakDensity peak_density(const GridGeometry& geometry, const ConservedFields& fields,
                                        std::array<double, 2> center);
 
-/// The shock radius: outside the peak of the radial profile, where the profile falls through
-/// ambient + (peak - ambient) / 2 (linear interpolation between bins). 0 when the profile has no
-/// jump above 1% of the ambient density.
+/// The shock radius: the radius of the maximum of the azimuthally averaged density profile,
+/// refined by the vertex of the parabola through the peak bin and its neighbours. The dense
+/// shell sits right behind the shock, so this is the usual measure for blasts (the paper's "radius
+/// of peak density"); it lies within about half a cell of the front. (A half-maximum crossing
+/// of the smeared front was tried and lies about one cell outside the Sedov-Taylor radius at
+/// every resolution, because the shell behind the front is a narrow spike.) Returns 0 when the
+/// profile has no jump above 1% of the ambient density.
 [[nodiscard]] double shock_radius(const RadialProfile& profile, double ambient_density);
 
 }  // namespace blast

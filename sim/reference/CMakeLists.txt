@@ -1,0 +1,1 @@
+target_sources(blast_sim PRIVATE riemann_reference.cpp sedov_taylor.cpp)
