@@ -12,7 +12,7 @@ function(blast_add_test name label)
   catch_discover_tests(${name} PROPERTIES LABELS ${label})
 endfunction()
 
-foreach(room riemann scene fvm run reference sph tools)
+foreach(room riemann scene fvm run reference sph hybrid io render tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

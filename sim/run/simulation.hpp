@@ -20,10 +20,33 @@ struct Totals {
   double energy = 0.0;
 };
 
+/// Region tags of cells and particles (the state layout in ../shared/DESIGN.md).
+enum class CellRegion : std::int8_t { fvm_only = 0, sph_boundary = 1, sph_active = 2 };
+enum class ParticleRegion : std::int8_t { boundary = 1, active = 2, injected = 3 };
+
 /// The grid part of the state, for observers. Fields include ghost cells (see grid.hpp).
 struct GridView {
   const GridGeometry* geometry = nullptr;
   const ConservedFields* conserved = nullptr;
+  /// Per-cell CellRegion, interior cells only, row-major [ny][nx]; null without a hybrid.
+  const std::vector<std::int8_t>* region = nullptr;
+};
+
+/// The particle part of the state, for observers: struct-of-arrays pointers, `count` each.
+/// `region` holds ParticleRegion values.
+struct ParticleView {
+  std::size_t count = 0;
+  const std::int64_t* id = nullptr;
+  const double* position_x = nullptr;
+  const double* position_y = nullptr;
+  const double* velocity_x = nullptr;
+  const double* velocity_y = nullptr;
+  const double* density = nullptr;
+  const double* pressure = nullptr;
+  const double* internal_energy = nullptr;  ///< specific internal energy e
+  const double* mass = nullptr;
+  const double* smoothing_length = nullptr;
+  const std::int8_t* region = nullptr;
 };
 
 /// One line of the plan printed by `blast run --plan`.
@@ -46,6 +69,8 @@ class Simulation {
   [[nodiscard]] virtual Totals totals() const = 0;
   /// The grid, when the method has one.
   [[nodiscard]] virtual std::optional<GridView> grid() const = 0;
+  /// The particles, when the method has them.
+  [[nodiscard]] virtual std::optional<ParticleView> particles() const { return std::nullopt; }
   /// Modules, sizes and memory, for --plan.
   [[nodiscard]] virtual std::vector<PlanItem> plan() const = 0;
   /// Method-specific counters for the log (e.g. positivity fallbacks), as "name value" lines.
