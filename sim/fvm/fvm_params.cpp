@@ -1,5 +1,6 @@
 // The [fvm] section: parameters of the MUSCL-Hancock finite-volume scheme with Colella-Woodward
-// flattening and artificial viscosity.
+// flattening and artificial viscosity. The list below is the single source of the keys, their
+// defaults (which must agree with FvmParams' member initialisers; a test checks it) and docs.
 #include "fvm/fvm_params.hpp"
 
 #include "scene/section_io.hpp"
@@ -7,40 +8,37 @@
 namespace blast {
 
 const SectionSpec& fvm_section() {
-  using T = ParamType;
   static const SectionSpec spec{
       "fvm",
       "Finite-volume solver: MUSCL-Hancock with a Riemann solver at every face.",
       false,
-      {
-          {"riemann", T::string, 0, "\"hllc\"", "-", "Riemann solver at the cell faces",
-           {"hllc", "exact"}, {}, {}},
-          {"limiter", T::string, 0, "\"mc4\"", "-",
-           "slope limiter: monotonised central, or its fourth-order variant (Colella 1985)",
-           {"mc", "mc4"}, {}, {}},
-          {"cfl", T::real, 0, "0.8", "-", "Courant number of the time step", {},
-           in_range({0.0, false}, {1.0, true}), {}},
-          {"flattening", T::boolean, 0, "true", "-",
-           "flatten the slopes near strong shocks (Colella & Woodward 1984)", {}, {}, {}},
-          {"flattening_z0", T::real, 0, "0.75", "-",
-           "shock-strength ratio where flattening starts", {}, greater_than(0.0), {}},
-          {"flattening_z1", T::real, 0, "0.85", "-",
-           "shock-strength ratio where the slopes are fully flattened", {},
-           rule_only("> flattening_z0"), {}},
-          {"flattening_delta", T::real, 0, "0.33", "-",
-           "relative pressure jump that counts as a shock for flattening", {}, greater_than(0.0),
-           {}},
-          {"artificial_viscosity", T::real, 0, "0.1", "-",
-           "coefficient of the Colella-Woodward artificial viscosity, 0 switches it off", {},
-           at_least(0.0), {}},
-          {"first_step_factor", T::real, 0, "0.01", "-",
-           "the first time step is this fraction of the CFL step", {},
-           in_range({0.0, false}, {1.0, true}), {}},
-          {"max_dt_growth", T::real, 0, "2.0", "-",
-           "the time step grows at most by this factor per step", {}, at_least(1.0), {}},
-          {"ghost_cells", T::integer, 0, "4", "cells", "ghost cells on each side of the grid", {},
-           at_least(4.0), {}},
-      },
+      {string_param("riemann", "\"hllc\"", "Riemann solver at the cell faces", {"hllc", "exact"}),
+       string_param("limiter", "\"mc4\"",
+                    "slope limiter: monotonised central, or its fourth-order variant "
+                    "(Colella 1985)",
+                    {"mc", "mc4"}),
+       real_param("cfl", "0.8", "-", "Courant number of the time step",
+                  in_range({0.0, false}, {1.0, true})),
+       boolean_param("flattening", "true",
+                     "flatten the slopes near strong shocks (Colella & Woodward 1984)"),
+       real_param("flattening_z0", "0.75", "-", "shock-steepness ratio where flattening starts",
+                  greater_than(0.0)),
+       real_param("flattening_z1", "0.85", "-",
+                  "shock-steepness ratio where the slopes are fully flattened",
+                  rule_only("> flattening_z0")),
+       real_param("flattening_delta", "0.33", "-",
+                  "relative pressure jump that counts as a shock for flattening",
+                  greater_than(0.0)),
+       real_param("artificial_viscosity", "0.1", "-",
+                  "coefficient of the Colella-Woodward artificial viscosity, 0 switches it off",
+                  at_least(0.0)),
+       real_param("first_step_factor", "0.01", "-",
+                  "the first time step is this fraction of the CFL step",
+                  in_range({0.0, false}, {1.0, true})),
+       real_param("max_dt_growth", "2.0", "-",
+                  "the time step grows at most by this factor per step", at_least(1.0)),
+       integer_param("ghost_cells", "4", "cells", "ghost cells on each side of the grid",
+                     at_least(4.0))},
       {}};
   return spec;
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "riemann/riemann_types.hpp"
@@ -25,6 +26,7 @@ struct Domain {
                                        BoundaryKind::outflow, BoundaryKind::outflow};
   [[nodiscard]] int cells_x() const;
   [[nodiscard]] int cells_y() const;
+  friend bool operator==(const Domain&, const Domain&) = default;
 };
 
 /// A uniform gas state, as given in a scene.
@@ -33,6 +35,7 @@ struct GasState {
   double velocity_x = 0.0;
   double velocity_y = 0.0;
   double pressure = 1.0;
+  friend bool operator==(const GasState&, const GasState&) = default;
 };
 
 enum class RegionShape { half_plane, box, circle };
@@ -41,7 +44,7 @@ enum class RegionShape { half_plane, box, circle };
 struct Region {
   RegionShape shape = RegionShape::box;
   GasState state;
-  // half-plane: the points with (x - point) . normal > 0
+  // half-plane: the points with (x - point) . normal > 0; the parser normalises `normal`
   std::array<double, 2> point{0.0, 0.0};
   std::array<double, 2> normal{1.0, 0.0};
   // box: [x0, x1] x [y0, y1]
@@ -50,10 +53,12 @@ struct Region {
   std::array<double, 2> center{0.0, 0.0};
   double radius = 0.0;
   /// If set, the region's pressure is (gamma - 1) energy / area, so that the total internal
-  /// energy of the region (per unit length) is `energy` (point-blast set-ups).
+  /// energy of the region (per unit length) is `energy` (point-blast set-ups). The parser then
+  /// also sets state.pressure = (gamma - 1) energy / (pi radius^2). Circles only.
   std::optional<double> energy;
   /// Cells cut by the region's edge are sub-sampled subsamples x subsamples (area weighting).
   int subsamples = 8;
+  friend bool operator==(const Region&, const Region&) = default;
 };
 
 enum class SlopeLimiter { mc, mc_fourth_order };
@@ -68,6 +73,7 @@ struct FvmParams {
   double first_step_factor = 0.01;    ///< the first dt is this fraction of the CFL dt
   double max_dt_growth = 2.0;         ///< dt may grow at most by this factor per step
   int ghost_cells = 4;
+  friend bool operator==(const FvmParams&, const FvmParams&) = default;
 };
 
 enum class Method { fvm };
@@ -76,6 +82,7 @@ struct TimeControls {
   double end_time = 0.0;
   long max_steps = 1000000000;
   std::optional<double> fixed_dt;  ///< a constant step instead of CFL (the paper's hybrid runs)
+  friend bool operator==(const TimeControls&, const TimeControls&) = default;
 };
 
 struct OutputControls {
@@ -83,12 +90,16 @@ struct OutputControls {
   std::optional<double> interval;  ///< observers are called every `interval` of simulated time
   std::vector<double> times;       ///< ... and at these times
   bool progress = true;            ///< a progress / ETA line on stderr
+  friend bool operator==(const OutputControls&, const OutputControls&) = default;
 };
 
 struct ProbeControls {
   bool enabled = true;
-  std::optional<std::array<double, 2>> center;  ///< blast centre for radii (default: see resolve)
-  double every_steps = 1;                        ///< write a probes.csv row every this many steps
+  /// Blast centre for radii. Always set by the parser: the scene's value, else the centre of
+  /// the first circle region, else the centre of the domain.
+  std::optional<std::array<double, 2>> center;
+  int every_steps = 1;  ///< write a probes.csv row every this many steps
+  friend bool operator==(const ProbeControls&, const ProbeControls&) = default;
 };
 
 /// An analytic answer the scene can be checked against.
@@ -99,6 +110,7 @@ struct Reference {
   std::string direction = "x";
   double position = 0.5;
   // sedov: blast energy per unit length and ambient density (from the scene regions by default)
+  friend bool operator==(const Reference&, const Reference&) = default;
 };
 
 struct Scene {
@@ -116,6 +128,13 @@ struct Scene {
   OutputControls output;
   ProbeControls probes;
   Reference reference;
+  friend bool operator==(const Scene&, const Scene&) = default;
 };
+
+/// Scene-file names of the enumerations ("outflow", "half-plane", "sedov", "fvm").
+std::string_view boundary_name(BoundaryKind kind);
+std::string_view region_shape_name(RegionShape shape);
+std::string_view reference_kind_name(ReferenceKind kind);
+std::string_view method_name(Method method);
 
 }  // namespace blast
