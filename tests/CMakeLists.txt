@@ -9,7 +9,9 @@ function(blast_add_test name label)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:blast_test_main>)
   target_link_libraries(${name} PRIVATE blast_sim Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE BLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} PROPERTIES LABELS ${label})
+  # ctest -j runs tests side by side: OpenMP threads must sleep, not spin, while they wait, or
+  # two tests with two threads each on two cores slow each other down many times over.
+  catch_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 foreach(room riemann scene fvm run reference sph hybrid io render tools)

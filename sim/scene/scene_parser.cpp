@@ -331,6 +331,16 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   scene.regions = read_regions(ctx, scene.gamma);
   SectionReader fvm = ctx.reader("fvm");
   scene.fvm = read_fvm_params(fvm);
+  if (ctx.domain_ok && fvm.valid("ghost_cells")) {
+    // The ghost cells of each side are filled from as many interior cells.
+    const int fewest = std::min(scene.domain.cells_x(), scene.domain.cells_y());
+    if (fewest < scene.fvm.ghost_cells) {
+      ctx.reader("domain").problem(
+          "cell_size", "cell_size = " + format_real(scene.domain.cell_size) + " gives " +
+                           std::to_string(fewest) + " cells across the domain; the FVM needs at "
+                           "least ghost_cells = " + std::to_string(scene.fvm.ghost_cells));
+    }
+  }
   scene.time = read_time(ctx);
   scene.output = read_output(ctx, scene.time.end_time);
   scene.probes = read_probes(ctx, scene);

@@ -30,7 +30,9 @@ double wave_l1_error(int cells, SlopeLimiter limiter) {
                            BoundaryKind::periodic, BoundaryKind::periodic};
   scene.ambient = {1.0, 1.0, 1.0, 1.0};
   scene.fvm.limiter = limiter;
-  scene.time.end_time = 1.0;  // one period: the wave is back where it started
+  // Half a period along each axis moves the phase x + y by one whole period: the wave is back
+  // where it started.
+  scene.time.end_time = 0.5;
   FvmSimulation simulation(scene);
   const GridGeometry& g = simulation.solver().geometry();
   ConservedFields& u = simulation.solver().conserved();

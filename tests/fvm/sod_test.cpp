@@ -50,10 +50,9 @@ TEST_CASE("Sod along x and along y give bit-identical results", "[fvm][sod]") {
 }
 
 TEST_CASE("Sod density error is second-order small and converges", "[fvm][sod]") {
-  // L1 = mean |rho - rho_exact| over the tube at t = 0.2. Measured with this scheme (MC
-  // limiter, HLLC, CFL 0.8): about 4.6e-3 at 100 cells... see the printed values. A first-order
-  // Godunov scheme gives about 1.1e-2 at 100 cells (Toro, ch. 6), so the bound at 128 cells
-  // rejects a scheme that lost its second-order reconstruction.
+  // L1 = mean |rho - rho_exact| over the tube at t = 0.2. Measured with this scheme (MC limiter,
+  // HLLC, CFL 0.8, flattening and artificial viscosity on): 7.97e-3 at 64 cells, 3.93e-3 at 128,
+  // 2.01e-3 at 256. The bound at 128 cells leaves 25% of headroom.
   const double l1_64 = run_sod(64, true).l1;
   const double l1_128 = run_sod(128, true).l1;
   const double l1_256 = run_sod(256, true).l1;

@@ -239,3 +239,11 @@ TEST_CASE("TOML syntax errors give toml++'s line and column", "[scene][errors]")
                                          ":8: TOML syntax error"));
   CHECK_THROWS_AS(load_scene("/nonexistent/scene.toml"), SceneError);
 }
+
+TEST_CASE("a domain with fewer cells across than ghost cells is refused", "[scene][errors]") {
+  // 0.5 / 0.25 = 2 cells in y; the FVM fills 4 ghost cells from 4 interior cells.
+  const std::string text = replaced(k_minimal_scene, "cell_size = 0.1", "cell_size = 0.25");
+  CHECK_THAT(error_of(text), StartsWith(at(text, "cell_size") + "[domain] cell_size = 0.25 gives "
+                                                                "2 cells across the domain"));
+  CHECK_THAT(error_of(text), Contains("ghost_cells = 4"));
+}

@@ -1,0 +1,25 @@
+# Tests of the `blast` command as a user meets it, and a smoke run of every shipped scene.
+blast_add_test(test_cli tools cli_test.cpp)
+target_compile_definitions(test_cli PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
+add_dependencies(test_cli blast)
+
+# Every scene in scenes/ runs a few steps (label smoke). New scene files are picked up when
+# CMake re-runs (CONFIGURE_DEPENDS).
+file(GLOB_RECURSE blast_scene_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.toml)
+foreach(scene_file ${blast_scene_files})
+  file(RELATIVE_PATH scene_name ${PROJECT_SOURCE_DIR}/scenes ${scene_file})
+  string(REPLACE ".toml" "" scene_name ${scene_name})
+  if(scene_name MATCHES "^studies/")
+    continue()  # study files are not scenes
+  endif()
+  add_test(NAME smoke.${scene_name}
+           COMMAND blast run ${scene_file} --set time.max_steps=3 --quiet
+                   --output ${CMAKE_BINARY_DIR}/smoke-runs)
+  set_tests_properties(smoke.${scene_name} PROPERTIES LABELS smoke TIMEOUT 300)
+endforeach()
+
+# The README's scene reference is generated from the code's parameter lists; keep it current.
+add_test(NAME readme.scene_reference
+         COMMAND ${CMAKE_COMMAND} -DBLAST=$<TARGET_FILE:blast> -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_reference.cmake)
+set_tests_properties(readme.scene_reference PROPERTIES LABELS tools)
