@@ -1,0 +1,1 @@
+blast_add_test(test_riemann unit riemann_exact_test.cpp riemann_hllc_test.cpp)
