@@ -1,5 +1,6 @@
 // `blast run SCENE`: parse and validate the scene, assemble only the modules and observers it
 // asks for, prepare the run directory (or just print the plan), and run.
+#include <csignal>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -86,7 +87,18 @@ int run(const RunOptions& options) {
     for (const auto& o : observers) names.push_back(o->name());
     observers.insert(observers.begin(), std::make_unique<RunLog>(dir.file("log.txt"), names));
 
+    // SIGINT / SIGTERM: finish the step, write the state, close the files, exit 4.
+    clear_stop_request();
+    std::signal(SIGINT, [](int) { request_stop(); });
+    std::signal(SIGTERM, [](int) { request_stop(); });
     const RunSummary summary = run_simulation(scene, *simulation, observers);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (summary.outcome.interrupted) {
+      std::cerr << "interrupted at step " << summary.steps << ", time " << summary.time
+                << "; the state there was written\n";
+      return 4;
+    }
     if (!summary.outcome.failure.empty()) {
       std::cerr << "error: " << scene.name << ": " << summary.outcome.failure << "\n";
       write_file_atomically(dir.file("failure.txt"), summary.outcome.failure + "\n");

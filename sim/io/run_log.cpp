@@ -62,7 +62,11 @@ void RunLog::on_finish(const RunView& view, const RunOutcome& outcome) {
   out.precision(9);
   out << header(view);
   out << "status       "
-      << (outcome.completed ? "completed" : outcome.failure.empty() ? "stopped" : "FAILED") << "\n"
+      << (outcome.completed     ? "completed"
+          : outcome.interrupted ? "interrupted"
+          : outcome.failure.empty() ? "stopped at max_steps"
+                                    : "FAILED")
+      << "\n"
       << "final time   " << view.time << " after " << view.step << " steps\n"
       << "wall time    " << view.wall_seconds << " s\n";
   if (!outcome.failure.empty()) out << "failure      " << outcome.failure << "\n";

@@ -12,6 +12,8 @@
 // Also: P. Batten, N. Clarke, C. Lambert, D. M. Causon, SIAM J. Sci. Comput. 18 (1997) 1553.
 #include "riemann/hllc.hpp"
 
+#include "riemann/exact.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -99,9 +101,30 @@ struct WaveSpeeds {
 
 WaveSpeeds wave_speeds(const Side& left, const Side& right, double gamma) {
   const double star_pressure = star_pressure_estimate(left, right, gamma);
-  const double left_speed =
-      left.normal_velocity - wave_speed_offset(left, star_pressure, gamma);  // eq. 10.59
-  const double right_speed = right.normal_velocity + wave_speed_offset(right, star_pressure, gamma);
+  // Eq. 10.59. In strong collisions the two-shock estimate of p* can be 40% low and the fan
+  // inverts (S_L > S_R, seen from symmetric Mach-3 collisions on): the flux would then be the
+  // upwind F(U_L) of one side only, wrong and mirror-asymmetric. Only then (rare: ~0.5% of
+  // random moderate states, and strong shock-shock or shock-wall collisions) the speeds are
+  // recomputed from the exact solver's p*, which gives the true shock speeds; Davis' acoustic
+  // bounds remain as a last resort. Where the fan is ordered (every Toro test) Toro's speeds
+  // stand.
+  double left_speed = left.normal_velocity - wave_speed_offset(left, star_pressure, gamma);
+  double right_speed = right.normal_velocity + wave_speed_offset(right, star_pressure, gamma);
+  if (left_speed >= right_speed) {
+    const double exact_pressure =
+        exact_star_state({left.density, left.normal_velocity, left.tangential_velocity,
+                          left.pressure},
+                         {right.density, right.normal_velocity, right.tangential_velocity,
+                          right.pressure},
+                         gamma)
+            .pressure;
+    left_speed = left.normal_velocity - wave_speed_offset(left, exact_pressure, gamma);
+    right_speed = right.normal_velocity + wave_speed_offset(right, exact_pressure, gamma);
+  }
+  if (left_speed >= right_speed) {
+    left_speed = std::min(left_speed, right.normal_velocity - right.sound_speed);
+    right_speed = std::max(right_speed, left.normal_velocity + left.sound_speed);
+  }
   // Eq. 10.37 written as u_L + correction, so that S* = u exactly for equal states. The mass
   // fluxes through the outer waves are left_mass < 0 < right_mass for non-vacuum states.
   const double left_mass = left.density * (left_speed - left.normal_velocity);

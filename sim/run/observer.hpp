@@ -3,6 +3,7 @@
 // observers a scene asks for are constructed (see tools/, run assembly).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "run/simulation.hpp"
@@ -20,12 +21,16 @@ struct RunView {
   double dt = 0.0;     ///< the last step (0 before the first)
   StepLimit limit = StepLimit::stable;
   double wall_seconds = 0.0;  ///< since the loop started
+  /// What the next step's growth cap is based on (TimeControl::growth_reference_dt); saved in
+  /// restart states.
+  std::optional<double> growth_reference_dt;
 };
 
 /// How the run ended.
 struct RunOutcome {
-  bool completed = false;     ///< reached the end time
-  std::string failure;        ///< non-empty when the numerics failed (what, where, step, time)
+  bool completed = false;    ///< reached the end time
+  bool interrupted = false;  ///< stopped early on request (SIGINT / SIGTERM)
+  std::string failure;       ///< non-empty when the numerics failed (what, where, step, time)
 };
 
 class Observer {
@@ -36,7 +41,8 @@ class Observer {
   virtual void on_start(const RunView&) {}
   /// After every step.
   virtual void on_step(const RunView&) {}
-  /// At every output time (and at the start).
+  /// At every output time, at the start, and once more when the run is interrupted (so that
+  /// the state at the interruption is written).
   virtual void on_output(const RunView&) {}
   /// Once, at the end, whatever the outcome.
   virtual void on_finish(const RunView&, const RunOutcome&) {}

@@ -45,7 +45,10 @@ void ProgressObserver::on_step(const RunView& view) {
 void ProgressObserver::on_finish(const RunView& view, const RunOutcome& outcome) {
   print(view);
   out_ << "[" << view.scene.name << "] "
-       << (outcome.completed ? "finished" : outcome.failure.empty() ? "stopped" : "FAILED")
+       << (outcome.completed     ? "finished"
+           : outcome.interrupted ? "interrupted"
+           : outcome.failure.empty() ? "stopped"
+                                     : "FAILED")
        << " after " << view.step << " steps, " << clock_text(view.wall_seconds) << " wall\n";
 }
 

@@ -1,6 +1,7 @@
 // See run_loop.hpp.
 #include "run/run_loop.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -12,26 +13,45 @@ TimeControl make_time_control(const Scene& scene) {
                      OutputSchedule(scene.output, scene.time.end_time));
 }
 
+namespace {
+// The one piece of global state: a signal handler can do nothing but set a flag.
+std::atomic<bool> stop_requested{false};
+}  // namespace
+
+void request_stop() noexcept { stop_requested.store(true); }
+void clear_stop_request() noexcept { stop_requested.store(false); }
+
 RunSummary run_simulation(const Scene& scene, Simulation& simulation,
-                          const std::vector<std::unique_ptr<Observer>>& observers) {
+                          const std::vector<std::unique_ptr<Observer>>& observers,
+                          const RunStart& start) {
   using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+  const auto wall_start = clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(clock::now() - wall_start).count(); };
 
   TimeControl time_control = make_time_control(scene);
-  double time = 0.0;
-  long step = 0;
+  time_control.resume(start.growth_reference_dt);
+  double time = start.time;
+  long step = start.step;
   StepChoice last{};
   auto view = [&] {
-    return RunView{scene, simulation, time, step, last.dt, last.limit, wall()};
+    return RunView{scene,       simulation, time,   step,
+                   last.dt,     last.limit, wall(), time_control.growth_reference_dt()};
   };
 
   RunSummary summary;
   for (const auto& o : observers) o->on_start(view());
-  for (const auto& o : observers) o->on_output(view());
+  const bool resumed = start.step > 0;
+  if (!resumed) {
+    for (const auto& o : observers) o->on_output(view());
+  }
 
   const double end = scene.time.end_time;
   while (time < end && step < scene.time.max_steps) {
+    if (stop_requested.load()) {
+      summary.outcome.interrupted = true;
+      for (const auto& o : observers) o->on_output(view());
+      break;
+    }
     const double stable = simulation.stable_time_step();
     if (!(stable > 0.0) || !std::isfinite(stable)) {
       std::ostringstream why;

@@ -42,6 +42,10 @@ class TimeControl {
   [[nodiscard]] StepChoice next(double time, long step, double stable_dt);
   /// Commits a step: remembers dt for the growth cap.
   void taken(const StepChoice& choice);
+  /// The step the next growth cap is based on (absent before the first step). A restart saves it
+  /// and gives it back through resume(), so that a resumed run takes the same steps.
+  [[nodiscard]] std::optional<double> growth_reference_dt() const { return last_dt_; }
+  void resume(std::optional<double> growth_reference_dt) { last_dt_ = growth_reference_dt; }
   [[nodiscard]] const OutputSchedule& schedule() const { return schedule_; }
 
  private:

@@ -363,3 +363,23 @@ TEST_CASE("hllc: the tangential velocity is advected with the mass flux", "[riem
       blast::hllc_flux({1.0, 3.0, 0.3, 1.0}, {0.9, 3.1, -0.7, 0.9}, kGamma);
   CHECK(supersonic.tangential_momentum == Approx(0.3 * supersonic.mass).epsilon(1e-15));
 }
+
+TEST_CASE("hllc: strong symmetric collisions keep an ordered fan and a symmetric flux",
+          "[riemann][hllc]") {
+  // Two equal streams colliding at Mach M: the exact solution has u* = 0 and the flux is pure
+  // pressure, p*. Without the guard the fan inverts from M ~ 3 on and HLLC returns F(U_L);
+  // with the speeds from the exact p* the star flux is the exact shock's, p* itself.
+  const double gamma = 1.4;
+  const double sound = std::sqrt(gamma);
+  for (double mach : {3.0, 10.0, 30.0}) {
+    const blast::RiemannState left{1.0, mach * sound, 0.0, 1.0};
+    const blast::RiemannState right{1.0, -mach * sound, 0.0, 1.0};
+    const blast::RiemannFlux f = blast::hllc_flux(left, right, gamma);
+    const blast::StarState exact = blast::exact_star_state(left, right, gamma);
+    INFO("Mach " << mach << ": HLLC momentum flux " << f.normal_momentum << ", exact p* "
+                 << exact.pressure);
+    CHECK(std::abs(f.mass) <= 1e-12 * mach * sound);
+    CHECK(std::abs(f.energy) <= 1e-12 * exact.pressure * mach * sound);
+    CHECK(f.normal_momentum == Approx(exact.pressure).epsilon(1e-9));
+  }
+}
