@@ -70,6 +70,11 @@ void RunLog::on_finish(const RunView& view, const RunOutcome& outcome) {
       << "final time   " << view.time << " after " << view.step << " steps\n"
       << "wall time    " << view.wall_seconds << " s\n";
   if (!outcome.failure.empty()) out << "failure      " << outcome.failure << "\n";
+  out << "wall time by phase\n";
+  for (const auto& [phase, seconds] : outcome.phase_seconds) {
+    out << "  " << phase << ": " << seconds << " s ("
+        << (view.wall_seconds > 0.0 ? 100.0 * seconds / view.wall_seconds : 0.0) << "%)\n";
+  }
   out << "counters\n";
   for (const auto& [what, value] : view.simulation.counters()) {
     out << "  " << what << ": " << value << "\n";

@@ -5,6 +5,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "run/simulation.hpp"
 #include "run/time_control.hpp"
@@ -31,6 +33,9 @@ struct RunOutcome {
   bool completed = false;    ///< reached the end time
   bool interrupted = false;  ///< stopped early on request (SIGINT / SIGTERM)
   std::string failure;       ///< non-empty when the numerics failed (what, where, step, time)
+  /// Wall seconds per phase: the method's step, its time-step estimate, the health check, and
+  /// each observer by name.
+  std::vector<std::pair<std::string, double>> phase_seconds;
 };
 
 class Observer {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "run/phase_timers.hpp"
+
 namespace blast {
 
 TimeControl make_time_control(const Scene& scene) {
@@ -18,8 +20,12 @@ namespace {
 std::atomic<bool> stop_requested{false};
 }  // namespace
 
-void request_stop() noexcept { stop_requested.store(true); }
-void clear_stop_request() noexcept { stop_requested.store(false); }
+void request_stop() noexcept {
+  stop_requested.store(true);
+}
+void clear_stop_request() noexcept {
+  stop_requested.store(false);
+}
 
 RunSummary run_simulation(const Scene& scene, Simulation& simulation,
                           const std::vector<std::unique_ptr<Observer>>& observers,
@@ -34,25 +40,29 @@ RunSummary run_simulation(const Scene& scene, Simulation& simulation,
   long step = start.step;
   StepChoice last{};
   auto view = [&] {
-    return RunView{scene,       simulation, time,   step,
-                   last.dt,     last.limit, wall(), time_control.growth_reference_dt()};
+    return RunView{scene,   simulation, time,   step,
+                   last.dt, last.limit, wall(), time_control.growth_reference_dt()};
   };
 
   RunSummary summary;
-  for (const auto& o : observers) o->on_start(view());
+  PhaseTimers timers;
+  // Calls `event` on every observer, charging each observer's time to its name.
+  auto notify = [&](auto&& event) {
+    for (const auto& o : observers) timers.time(o->name(), [&] { event(*o); });
+  };
+  notify([&](Observer& o) { o.on_start(view()); });
   const bool resumed = start.step > 0;
-  if (!resumed) {
-    for (const auto& o : observers) o->on_output(view());
-  }
+  if (!resumed) notify([&](Observer& o) { o.on_output(view()); });
 
   const double end = scene.time.end_time;
   while (time < end && step < scene.time.max_steps) {
     if (stop_requested.load()) {
       summary.outcome.interrupted = true;
-      for (const auto& o : observers) o->on_output(view());
+      notify([&](Observer& o) { o.on_output(view()); });
       break;
     }
-    const double stable = simulation.stable_time_step();
+    const double stable =
+        timers.time("time-step estimate", [&] { return simulation.stable_time_step(); });
     if (!(stable > 0.0) || !std::isfinite(stable)) {
       std::ostringstream why;
       why << "the stable time step is " << stable << " at step " << step << ", time " << time;
@@ -60,28 +70,27 @@ RunSummary run_simulation(const Scene& scene, Simulation& simulation,
       break;
     }
     const StepChoice choice = time_control.next(time, step, stable);
-    simulation.advance(choice.dt);
+    timers.time(simulation.method_name() + " step", [&] { simulation.advance(choice.dt); });
     time_control.taken(choice);
     last = choice;
     ++step;
     time = choice.lands_on_output ? time_control.schedule().next_after(time) : time + choice.dt;
-    if (auto problem = simulation.health_problem()) {
+    if (auto problem = timers.time("health check", [&] { return simulation.health_problem(); })) {
       std::ostringstream why;
       why.precision(9);
-      why << "non-physical state after step " << step << " (time " << time << ", dt "
-          << choice.dt << "): " << *problem;
+      why << "non-physical state after step " << step << " (time " << time << ", dt " << choice.dt
+          << "): " << *problem;
       summary.outcome.failure = why.str();
       break;
     }
-    for (const auto& o : observers) o->on_step(view());
-    if (choice.lands_on_output) {
-      for (const auto& o : observers) o->on_output(view());
-    }
+    notify([&](Observer& o) { o.on_step(view()); });
+    if (choice.lands_on_output) notify([&](Observer& o) { o.on_output(view()); });
   }
   summary.outcome.completed = summary.outcome.failure.empty() && time >= end;
   summary.time = time;
   summary.steps = step;
   summary.wall_seconds = wall();
+  summary.outcome.phase_seconds = timers.entries();
   for (const auto& o : observers) o->on_finish(view(), summary.outcome);
   return summary;
 }
