@@ -1,0 +1,2 @@
+target_sources(blast_sim PRIVATE flagging.cpp coupling_regions.cpp grid_transfer.cpp
+                                 injection_map.cpp)

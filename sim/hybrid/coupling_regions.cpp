@@ -1,0 +1,52 @@
+// See coupling_regions.hpp.
+#include "hybrid/coupling_regions.hpp"
+
+#include <algorithm>
+
+#include "run/simulation.hpp"
+
+namespace blast::hybrid {
+namespace {
+
+/// Running-window maximum along one axis: out[k] = 1 if any of the 2 width + 1 entries centred
+/// on k (clipped at the ends) is set. `count` entries, `step` apart, starting at `first`.
+void window_pass(const std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& out,
+                 std::size_t first, std::size_t step, int count, int width) {
+  int inside = 0;  // set entries in the window [k - width, k + width]
+  for (int k = 0; k < std::min(width, count); ++k) inside += in[first + k * step];
+  for (int k = 0; k < count; ++k) {
+    if (k + width < count) inside += in[first + static_cast<std::size_t>(k + width) * step];
+    if (k - width - 1 >= 0) inside -= in[first + static_cast<std::size_t>(k - width - 1) * step];
+    out[first + static_cast<std::size_t>(k) * step] = inside > 0 ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& flags, int nx, int ny,
+                                 int width) {
+  if (width <= 0) return flags;
+  std::vector<std::uint8_t> rows(flags.size(), 0), both(flags.size(), 0);
+  for (int j = 0; j < ny; ++j) {
+    window_pass(flags, rows, static_cast<std::size_t>(j) * nx, 1, nx, width);
+  }
+  for (int i = 0; i < nx; ++i) {
+    window_pass(rows, both, static_cast<std::size_t>(i), static_cast<std::size_t>(nx), ny, width);
+  }
+  return both;
+}
+
+std::vector<std::int8_t> coupling_regions(const std::vector<std::uint8_t>& flags, int nx, int ny,
+                                          int active_width, int boundary_width) {
+  const std::vector<std::uint8_t> active = dilate(flags, nx, ny, active_width);
+  const std::vector<std::uint8_t> sph = dilate(flags, nx, ny, active_width + boundary_width);
+  std::vector<std::int8_t> region(flags.size());
+  for (std::size_t k = 0; k < flags.size(); ++k) {
+    region[k] = static_cast<std::int8_t>(active[k] ? CellRegion::sph_active
+                                         : sph[k]  ? CellRegion::sph_boundary
+                                                   : CellRegion::fvm_only);
+  }
+  return region;
+}
+
+}  // namespace blast::hybrid

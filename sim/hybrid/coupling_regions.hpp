@@ -1,0 +1,25 @@
+// Step 3 of the hybrid coupling (Myers et al. 2024, sec. 4 and Fig. 3C): the flagged cells grown
+// by `active_width` cells are SPH-active; the next `boundary_width` cells around them are SPH
+// boundary (frozen particles that take FVM values); every other cell is FVM only.
+//
+// "Grown by w cells" is the square (Chebyshev) dilation: a cell is within w of a flagged cell if
+// both |di| <= w and |dj| <= w. It is computed as two separable running-window passes on
+// integer counts, so a flag is never lost whatever the width (the paper's code can drop an
+// isolated flag for large widths).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace blast::hybrid {
+
+/// 1 where a flagged cell lies within `width` cells (square neighbourhood), row-major [ny][nx].
+[[nodiscard]] std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& flags, int nx,
+                                               int ny, int width);
+
+/// CellRegion per cell (0 FVM only, 1 SPH boundary, 2 SPH active), row-major [ny][nx].
+[[nodiscard]] std::vector<std::int8_t> coupling_regions(const std::vector<std::uint8_t>& flags,
+                                                        int nx, int ny, int active_width,
+                                                        int boundary_width);
+
+}  // namespace blast::hybrid

@@ -1,0 +1,35 @@
+// Step 2 of the hybrid coupling (Myers et al. 2024, sec. 4 and Fig. 3B): flag the FVM cells
+// whose gradient of density, x- or y-velocity or pressure exceeds a threshold.
+//
+// Gradients are central differences of the primitive variables over the two neighbours (ghost
+// cells filled). Two kinds of threshold:
+//  - absolute: |grad q| > threshold_q, as the paper's code (24 for its dimensionless blast);
+//  - normalised: |grad q| dx / max(|q|, q_ref) > threshold_q, dimensionless, so that one
+//    threshold carries from one scene or unit system to another (the cell-to-cell jump relative
+//    to the local value; q_ref keeps it finite where q crosses zero, e.g. velocities).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "fvm/grid.hpp"
+
+namespace blast::hybrid {
+
+enum class ThresholdMode { absolute, normalised };
+
+/// Thresholds and references in the order density, velocity_x, velocity_y, pressure. A
+/// threshold <= 0 switches that variable's criterion off.
+struct FlagCriteria {
+  ThresholdMode mode = ThresholdMode::normalised;
+  std::array<double, 4> threshold{0.5, 0.5, 0.5, 0.5};
+  std::array<double, 4> reference{1.0, 1.0, 1.0, 1.0};  ///< q_ref, normalised mode only
+};
+
+/// 1 for every flagged interior cell, row-major [ny][nx]. Needs primitives with ghost cells.
+[[nodiscard]] std::vector<std::uint8_t> flag_cells(const GridGeometry& geometry,
+                                                   const PrimitiveFields& primitives,
+                                                   const FlagCriteria& criteria);
+
+}  // namespace blast::hybrid

@@ -1,0 +1,1 @@
+blast_add_test(test_hybrid_unit unit grid_transfer_test.cpp flagging_test.cpp)
