@@ -14,6 +14,7 @@
 #include "run/run_loop.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_parser.hpp"
+#include "sph/sph_simulation.hpp"
 
 namespace blast::tools {
 namespace {
@@ -30,6 +31,8 @@ std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
   switch (scene.method) {
     case Method::fvm:
       return std::make_unique<FvmSimulation>(scene);
+    case Method::sph:
+      return std::make_unique<SphSimulation>(scene);
   }
   throw std::logic_error("unknown method");
 }

@@ -52,6 +52,8 @@ std::string_view method_name(Method method) {
   switch (method) {
     case Method::fvm:
       return "fvm";
+    case Method::sph:
+      return "sph";
   }
   return "fvm";
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "riemann/riemann_types.hpp"
+#include "sph/sph_params.hpp"
 
 namespace blast {
 
@@ -76,7 +77,7 @@ struct FvmParams {
   friend bool operator==(const FvmParams&, const FvmParams&) = default;
 };
 
-enum class Method { fvm };
+enum class Method { fvm, sph };
 
 struct TimeControls {
   double end_time = 0.0;
@@ -124,6 +125,7 @@ struct Scene {
   GasState ambient;
   std::vector<Region> regions;
   FvmParams fvm;
+  SphParams sph;  ///< [sph]: the particle solver (method = "sph")
   TimeControls time;
   OutputControls output;
   ProbeControls probes;

@@ -16,6 +16,7 @@
 #include "scene/param_spec.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/section_io.hpp"
+#include "sph/sph_params.hpp"
 
 namespace blast {
 namespace {
@@ -84,8 +85,7 @@ void read_scene_section(Context& ctx, Scene& scene) {
                    " must use only the characters A-Z a-z 0-9 . _ - (it names the run folder)");
   }
   scene.description = in.string("description");
-  scene.method = Method::fvm;
-  in.string("method");
+  scene.method = in.string("method") == "sph" ? Method::sph : Method::fvm;
 }
 
 BoundaryKind boundary_kind(const std::string& name) {
@@ -341,6 +341,8 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
                            "least ghost_cells = " + std::to_string(scene.fvm.ghost_cells));
     }
   }
+  SectionReader sph = ctx.reader("sph");
+  scene.sph = read_sph_params(sph);
   scene.time = read_time(ctx);
   scene.output = read_output(ctx, scene.time.end_time);
   scene.probes = read_probes(ctx, scene);

@@ -7,6 +7,7 @@
 #include "scene/param_spec.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/section_io.hpp"
+#include "sph/sph_params.hpp"
 
 namespace blast {
 namespace {
@@ -72,6 +73,7 @@ std::string resolved_scene_toml(const Scene& scene) {
   for (const Region& r : scene.regions) (text += '\n') += region_text(r);
   if (scene.regions.empty()) text += "\n# no [[region]]: the ambient gas fills the domain\n";
   section("fvm", [&](SectionWriter& out) { write_fvm_params(scene.fvm, out); });
+  section("sph", [&](SectionWriter& out) { write_sph_params(scene.sph, out); });
   section("time", [&](SectionWriter& out) {
     out.real("end", scene.time.end_time);
     out.integer("max_steps", scene.time.max_steps);

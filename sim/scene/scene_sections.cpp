@@ -7,6 +7,7 @@
 
 #include "fvm/fvm_params.hpp"
 #include "scene/param_spec.hpp"
+#include "sph/sph_params.hpp"
 
 namespace blast {
 namespace {
@@ -26,7 +27,7 @@ SectionSpec scene_section() {
           {string_param("name", k_required, "run folder name: <output.directory>/<name>/", {},
                         rule_only("only A-Z a-z 0-9 . _ -")),
            string_param("description", "\"\"", "one line describing the scene"),
-           string_param("method", "\"fvm\"", "numerical method", {"fvm"})},
+           string_param("method", "\"fvm\"", "numerical method", {"fvm", "sph"})},
           {}};
 }
 
@@ -156,7 +157,7 @@ SectionSpec reference_section() {
 const std::vector<SectionSpec>& scene_sections() {
   static const std::vector<SectionSpec> sections{
       scene_section(), domain_section(), gas_section(),    ambient_section(), region_section(),
-      fvm_section(),   time_section(),   output_section(), probes_section(),  reference_section()};
+      fvm_section(),   sph_section(),    time_section(),   output_section(), probes_section(),  reference_section()};
   return sections;
 }
 

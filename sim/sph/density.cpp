@@ -1,0 +1,91 @@
+// See density.hpp. The pilot sum is the widest loop of the step (support 6h: about 250
+// neighbours at eta = 1.5), so it scans the cell list's sorted copies directly, masked by the
+// kernel's support, instead of building a list; the loop body is branch-free and vectorises.
+#include "sph/density.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "run/simulation.hpp"
+#include "sph/kernels.hpp"
+
+namespace blast::sph {
+namespace {
+
+bool is_active(const ParticleArrays& p, std::size_t i) {
+  return p.region[i] != static_cast<std::int8_t>(ParticleRegion::boundary);
+}
+
+}  // namespace
+
+template <class Kernel>
+void update_smoothing_lengths(ParticleArrays& p, std::size_t real, const CellList& cells,
+                              double kernel_factor) {
+  const std::vector<std::uint32_t>& order = cells.order();
+  std::vector<double> sorted_mass(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) sorted_mass[k] = p.mass[order[k]];
+  const double* sx = cells.sorted_x().data();
+  const double* sy = cells.sorted_y().data();
+  const double* sm = sorted_mass.data();
+  const long count = static_cast<long>(real);
+#pragma omp parallel for schedule(static, 256) if (count >= kParallelPairLoops)
+  for (long ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (!is_active(p, i)) continue;
+    const double xi = p.x[i], yi = p.y[i];
+    const double inv_h = 0.5 / p.h[i];  // the pilot kernel has twice the smoothing length
+    double pilot = 0.0;
+    cells.for_each_range(xi, yi, [&](std::uint32_t begin, std::uint32_t end) {
+      double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+      for (std::uint32_t k = begin; k < end; ++k) {
+        const double dx = sx[k] - xi, dy = sy[k] - yi;
+        sum += sm[k] * Kernel::weight(dx * dx + dy * dy, inv_h);
+      }
+      pilot += sum;
+    });
+    p.h[i] = kernel_factor * std::sqrt(p.mass[i] / pilot);
+  }
+}
+
+template <class Kernel>
+void summation_density(ParticleArrays& p, const NeighbourList& list) {
+  const long count = static_cast<long>(list.owners());
+  const std::uint32_t* index = list.index.data();
+#pragma omp parallel for schedule(static, 256) if (count >= kParallelPairLoops)
+  for (long ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (!is_active(p, i)) continue;
+    const double xi = p.x[i], yi = p.y[i];
+    const double inv_h = 1.0 / p.h[i];
+    double rho = p.mass[i] * Kernel::weight(0.0, inv_h);
+    const std::uint32_t begin = list.offset[i], end = list.offset[i + 1];
+#pragma omp simd reduction(+ : rho)
+    for (std::uint32_t n = begin; n < end; ++n) {
+      const std::uint32_t j = index[n];
+      const double dx = p.x[j] - xi, dy = p.y[j] - yi;
+      rho += p.mass[j] * Kernel::weight(dx * dx + dy * dy, inv_h);
+    }
+    p.density[i] = rho;
+  }
+}
+
+void apply_equation_of_state(ParticleArrays& p, std::size_t real, const IdealGas& gas) {
+  const long count = static_cast<long>(real);
+#pragma omp parallel for schedule(static) if (count >= kParallelSimpleLoops)
+  for (long ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (!is_active(p, i)) continue;
+    p.pressure[i] = gas.pressure(p.density[i], p.energy[i]);
+    p.sound_speed[i] = gas.sound_speed(p.density[i], p.pressure[i]);
+  }
+}
+
+template void update_smoothing_lengths<GaussianKernel>(ParticleArrays&, std::size_t,
+                                                       const CellList&, double);
+template void update_smoothing_lengths<CubicSplineKernel>(ParticleArrays&, std::size_t,
+                                                          const CellList&, double);
+template void summation_density<GaussianKernel>(ParticleArrays&, const NeighbourList&);
+template void summation_density<CubicSplineKernel>(ParticleArrays&, const NeighbourList&);
+
+}  // namespace blast::sph

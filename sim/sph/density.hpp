@@ -1,0 +1,32 @@
+// Smoothing lengths and densities (Myers et al. 2024, Eqs. 13, 19, 20; PySPH's GSPHScheme):
+//   1. pilot density with doubled smoothing lengths, rho~_i = sum_j m_j W(r_ij, 2 h_i) (Eq. 19:
+//      the smoother kernel keeps h from following particle noise),
+//   2. h_i = eta (m_i / rho~_i)^(1/2) (Eq. 20, d = 2),
+//   3. summation density rho_i = sum_j m_j W(r_ij, h_i) (Eq. 13), self term included,
+//   4. the ideal-gas EOS p = (gamma - 1) rho e, c = sqrt(gamma p / rho).
+// Only active particles are updated: frozen boundary particles hold their values.
+#pragma once
+
+#include <cstddef>
+
+#include "eos/ideal_gas.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/neighbour_list.hpp"
+#include "sph/particles.hpp"
+
+namespace blast::sph {
+
+/// Steps 1-2 for the active particles among [0, real): the pilot sums scan `cells`, built on
+/// every particle (ghosts included) with a radius of at least 2 support max(h).
+template <class Kernel>
+void update_smoothing_lengths(ParticleArrays& particles, std::size_t real, const CellList& cells,
+                              double kernel_factor);
+
+/// Step 3 for the active particles among the list's owners.
+template <class Kernel>
+void summation_density(ParticleArrays& particles, const NeighbourList& neighbours);
+
+/// Step 4 for the active particles among [0, real).
+void apply_equation_of_state(ParticleArrays& particles, std::size_t real, const IdealGas& gas);
+
+}  // namespace blast::sph

@@ -1,0 +1,44 @@
+// exp(x) for x <= 0, written so that loops calling it vectorise (no calls, no branches): the
+// Gaussian kernel needs one exponential per particle pair and per stage, and a scalar libm call
+// would dominate the neighbour loops. Method (Cody & Waite 1980; Tang 1989): x = k ln2 + r with
+// k = round(x / ln2) and |r| <= ln2 / 2, ln2 split in two parts so that k ln2 is exact;
+// exp(r) by its Taylor polynomial to degree 13 (truncation < 5e-18); 2^k built in the exponent
+// bits. Relative error about 1 ulp (a test checks it against std::exp).
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+namespace blast::sph {
+
+[[nodiscard]] inline double exp_nonpositive(double x) {
+  constexpr double kLog2e = 1.4426950408889634074;
+  constexpr double kLn2High = 6.93147180369123816490e-01;  // 32 significant bits: k ln2 exact
+  constexpr double kLn2Low = 1.90821492927058770002e-10;
+  constexpr double kShifter = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  x = x < -700.0 ? -700.0 : x;                     // keep 2^k a normal number
+  const double shifted = x * kLog2e + kShifter;
+  const double k = shifted - kShifter;
+  const double r = (x - k * kLn2High) - k * kLn2Low;
+  double p = 1.0 / 6227020800.0;  // 1/13!
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  // The low mantissa bits of `shifted` hold k as an integer (the unit in the last place is 1).
+  const std::int64_t k_int =
+      std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(kShifter);
+  const double two_to_k = std::bit_cast<double>((k_int + 1023) << 52);
+  return p * two_to_k;
+}
+
+}  // namespace blast::sph

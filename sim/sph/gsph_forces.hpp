@@ -1,0 +1,36 @@
+// The GSPH force loop: accelerations and total-energy rates of the real particles from every
+// interacting pair (Eqs. 17-18 and the conduction of Eq. 21, see gsph_pair.hpp).
+// Each pair is evaluated once (the Riemann problem is most of the cost) and applied to both
+// particles with opposite signs, so total momentum and energy change only by round-off:
+// pair (i, j) is taken from i's list when j is a ghost or j > i. Threads accumulate into their
+// own arrays, summed in a fixed order at the end, so a run is reproducible for a given thread
+// count. Pairs of two frozen particles are skipped; rates of frozen particles are computed but
+// the integrator ignores them.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sph/gsph_pair.hpp"
+#include "sph/neighbour_list.hpp"
+#include "sph/particles.hpp"
+
+namespace blast::sph {
+
+struct ForceCounters {
+  long pairs = 0;                     ///< pairs evaluated
+  long reconstruction_fallbacks = 0;  ///< pairs with a reset reconstructed density or pressure
+};
+
+class ForceLoop {
+ public:
+  /// Fills ax, ay, ae of particles [0, list.owners()).
+  template <class Kernel>
+  ForceCounters compute(ParticleArrays& particles, const NeighbourList& list,
+                        const PairScheme& scheme);
+
+ private:
+  std::vector<std::vector<double>> thread_rates_;  ///< per thread: ax, ay, ae interleaved
+};
+
+}  // namespace blast::sph

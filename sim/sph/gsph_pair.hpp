@@ -1,0 +1,211 @@
+// One GSPH particle pair as a pure function (Inutsuka 2002; Puri & Ramachandran 2014, sec. 2.4;
+// Myers et al. 2024, Eqs. 17-18, 21; the pair loop of ../shared/reference/gsph-scheme-notes.md).
+// Particle j is the left state, i the right; e = x_ij / r points from j to i, ds = r.
+//   1. Normal velocities v_L = v_j . e, v_R = v_i . e; slopes along e of rho, p and v . e.
+//   2. Monotonicity: first order (no slopes), I02 (velocity slopes dropped at extrema, all
+//      slopes dropped where min(c_i, c_j) < 3 (v_L - v_R)), or IwIn (each slope limited by
+//      S(dq, delta, 2 delta - dq), S = sign min(2|a|, |b|, 2|c|) if the signs agree, else 0).
+//   3. Reconstruction at the midpoint (s* = 0), shifted back half a sound crossing for second
+//      order in time: q_L = q_j + slope_j (ds - c_j dt) / 2, q_R = q_i - slope_i (ds - c_i dt) / 2;
+//      a non-positive density or pressure falls back to the particle value (and is counted).
+//   4. (p*, u*) from the exact solver shared with the FVM (or HLLC), in a canonical orientation
+//      of the pair (see pair_star_state). Equal pressures and normal velocities (uniform gas, a
+//      bare contact) are answered directly: {p, u} is the exact solution, and it is what the
+//      exact solver returns bit for bit.
+//   5. Specific volume: linear, C = (1/rho_i - 1/rho_j) / ds, D = (1/rho_i + 1/rho_j) / 2,
+//      V^2(h) = h^2 C^2 / 4 + D^2; or delta, V^2 = 1 / rho^2.
+//   6. G = V^2(h_i) grad_i W(r, h_i) + V^2(h_j) grad_i W(r, h_j). We use h, as PySPH (the paper's
+//      code) does, not the sqrt(2) h of Inutsuka's Gaussian convolution printed in Eq. 17.
+//      dv_i/dt = -sum_j m_j p* G (Eq. 17); dE_i/dt = -sum_j m_j p* v* . G with v* = u* e, E the
+//      specific total energy (Eq. 18 with the work of the particle's own velocity moved into
+//      the integrator).
+//   7. Conduction (Eq. 21): H = g1 h c + g2 h^2 (|div v| - div v); de_i/dt gets
+//      sum_j m_j (H_i + H_j)(e_i - e_j) x_ij . grad_i W(r, hbar) / (rhobar (r^2 + 0.01 hbar^2)).
+// Swapping i and j negates every output bit for bit (the test checks it): each step is written
+// so that it only uses operations that are exact under the swap (negation, commutative sums).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "riemann/exact.hpp"
+#include "riemann/hllc.hpp"
+#include "sph/particles.hpp"
+#include "sph/sph_params.hpp"
+
+namespace blast::sph {
+
+/// What the pair loop reads of one particle.
+struct PairParticle {
+  double x, y, vx, vy;
+  double density, pressure, sound_speed, energy, h, div_v;
+  double grad_rho_x, grad_rho_y, grad_p_x, grad_p_y;
+  double grad_vx_x, grad_vx_y, grad_vy_x, grad_vy_y;
+};
+
+[[nodiscard]] inline PairParticle pair_particle(const ParticleArrays& p, std::size_t k) {
+  return {p.x[k],          p.y[k],           p.vx[k],       p.vy[k],       p.density[k],
+          p.pressure[k],   p.sound_speed[k], p.energy[k],   p.h[k],        p.div_v[k],
+          p.grad_rho_x[k], p.grad_rho_y[k],  p.grad_p_x[k], p.grad_p_y[k], p.grad_vx_x[k],
+          p.grad_vx_y[k],  p.grad_vy_x[k],   p.grad_vy_y[k]};
+}
+
+/// The scheme's choices and the step, fixed for one force evaluation.
+struct PairScheme {
+  SphMonotonicity monotonicity = SphMonotonicity::iwin;
+  SphInterpolation interpolation = SphInterpolation::linear;
+  RiemannSolverKind riemann = RiemannSolverKind::exact;
+  double gamma = 1.4;
+  double g1 = 0.25, g2 = 0.5;
+  double dt = 0.0;
+};
+
+/// What the pair exchanges; the loop applies it as
+///   a_i -= m_j force, a_j += m_i force; ae_i += m_j (heat - work), ae_j -= m_i (heat - work).
+struct PairExchange {
+  double force_x = 0.0, force_y = 0.0;  ///< p* G
+  double work = 0.0;                    ///< p* v* . G
+  double heat = 0.0;                    ///< the conduction term per unit m_j
+  bool fallback = false;                ///< a reconstructed density or pressure was reset
+};
+
+/// S(a, b, c) of Iwasaki & Inutsuka (2011): sign min(2|a|, |b|, 2|c|) if a, b, c share a sign.
+[[nodiscard]] inline double iwin_limit(double a, double b, double c) {
+  const bool positive = a > 0.0 && b > 0.0 && c > 0.0;
+  const bool negative = a < 0.0 && b < 0.0 && c < 0.0;
+  if (!positive && !negative) return 0.0;
+  const double magnitude = std::min({2.0 * std::abs(a), std::abs(b), 2.0 * std::abs(c)});
+  return positive ? magnitude : -magnitude;
+}
+
+/// Slopes along e at one particle of the pair.
+struct PairSlopes {
+  double density, pressure, velocity;
+};
+
+[[nodiscard]] inline PairSlopes iwin_slopes(PairSlopes raw, double d_rho, double d_p, double d_v,
+                                            double ds) {
+  auto limit = [ds](double slope, double jump) {
+    const double delta = slope * ds;
+    return iwin_limit(jump, delta, 2.0 * delta - jump) / ds;
+  };
+  return {limit(raw.density, d_rho), limit(raw.pressure, d_p), limit(raw.velocity, d_v)};
+}
+
+/// The star state of the pair's Riemann problem. The problem and its mirror image (left and
+/// right swapped, velocities negated) have the same solution with u* negated; solving always
+/// the one of the two in a canonical orientation makes that hold bit for bit, whatever the
+/// solver's own rounding (HLLC's is not mirror-exact).
+[[nodiscard]] inline StarState pair_star_state(const RiemannState& left, const RiemannState& right,
+                                               RiemannSolverKind solver, double gamma) {
+  if (left.pressure == right.pressure && left.normal_velocity == right.normal_velocity) {
+    return {left.pressure, left.normal_velocity};
+  }
+  auto solve = [&](const RiemannState& l, const RiemannState& r) {
+    return solver == RiemannSolverKind::exact ? exact_star_state(l, r, gamma)
+                                              : hllc_star_state(l, r, gamma);
+  };
+  // Compare the left state with the mirrored right state, (p, rho, u) lexicographically.
+  const bool canonical = left.pressure != right.pressure ? left.pressure < right.pressure
+                         : left.density != right.density
+                             ? left.density < right.density
+                             : left.normal_velocity <= -right.normal_velocity;
+  if (canonical) return solve(left, right);
+  const RiemannState mirrored_left{right.density, -right.normal_velocity, 0.0, right.pressure};
+  const RiemannState mirrored_right{left.density, -left.normal_velocity, 0.0, left.pressure};
+  const StarState star = solve(mirrored_left, mirrored_right);
+  return {star.pressure, -star.velocity};
+}
+
+template <class Kernel>
+[[nodiscard]] PairExchange gsph_pair(const PairParticle& i, const PairParticle& j,
+                                     const PairScheme& scheme) {
+  PairExchange out;
+  const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
+  const double r2 = dx * dx + dy * dy;
+  if (r2 == 0.0) return out;  // coincident particles exert no force (grad W = 0)
+  const double r = std::sqrt(r2);
+  const double ex = dx / r, ey = dy / r;
+
+  // 1. Normal velocities and slopes along e.
+  const double v_left = j.vx * ex + j.vy * ey;
+  const double v_right = i.vx * ex + i.vy * ey;
+  auto slopes_of = [ex, ey](const PairParticle& k) {
+    return PairSlopes{
+        k.grad_rho_x * ex + k.grad_rho_y * ey, k.grad_p_x * ex + k.grad_p_y * ey,
+        ex * ex * k.grad_vx_x + ex * ey * (k.grad_vx_y + k.grad_vy_x) + ey * ey * k.grad_vy_y};
+  };
+  PairSlopes si = slopes_of(i), sj = slopes_of(j);
+
+  // 2. Monotonicity.
+  switch (scheme.monotonicity) {
+    case SphMonotonicity::first_order:
+      si = sj = {0.0, 0.0, 0.0};
+      break;
+    case SphMonotonicity::i02:
+      if (si.velocity * sj.velocity < 0.0) si.velocity = sj.velocity = 0.0;
+      if (std::min(i.sound_speed, j.sound_speed) < 3.0 * (v_left - v_right)) {
+        si = sj = {0.0, 0.0, 0.0};
+      }
+      break;
+    case SphMonotonicity::iwin: {
+      const double d_rho = i.density - j.density, d_p = i.pressure - j.pressure;
+      const double d_v = v_right - v_left;
+      si = iwin_slopes(si, d_rho, d_p, d_v, r);
+      sj = iwin_slopes(sj, d_rho, d_p, d_v, r);
+      break;
+    }
+  }
+
+  // 3. Reconstruction to the midpoint, half a sound crossing back.
+  const double lever_j = 0.5 * (r - j.sound_speed * scheme.dt);
+  const double lever_i = 0.5 * (r - i.sound_speed * scheme.dt);
+  RiemannState left{j.density + sj.density * lever_j, v_left + sj.velocity * lever_j, 0.0,
+                    j.pressure + sj.pressure * lever_j};
+  RiemannState right{i.density - si.density * lever_i, v_right - si.velocity * lever_i, 0.0,
+                     i.pressure - si.pressure * lever_i};
+  if (!(left.density > 0.0)) left.density = j.density, out.fallback = true;
+  if (!(right.density > 0.0)) right.density = i.density, out.fallback = true;
+  if (!(left.pressure > 0.0)) left.pressure = j.pressure, out.fallback = true;
+  if (!(right.pressure > 0.0)) right.pressure = i.pressure, out.fallback = true;
+
+  // 4. The Riemann problem along e.
+  const StarState star = pair_star_state(left, right, scheme.riemann, scheme.gamma);
+
+  // 5. Specific-volume interpolation.
+  double volume2_i, volume2_j;
+  if (scheme.interpolation == SphInterpolation::linear) {
+    const double slope = (1.0 / i.density - 1.0 / j.density) / r;
+    const double mean = 0.5 * (1.0 / i.density + 1.0 / j.density);
+    volume2_i = 0.25 * i.h * i.h * slope * slope + mean * mean;
+    volume2_j = 0.25 * j.h * j.h * slope * slope + mean * mean;
+  } else {
+    volume2_i = 1.0 / (i.density * i.density);
+    volume2_j = 1.0 / (j.density * j.density);
+  }
+
+  // 6. Momentum and energy exchange.
+  const double f_i = Kernel::eval(r2, 1.0 / i.h).f, f_j = Kernel::eval(r2, 1.0 / j.h).f;
+  const double g_scale = volume2_i * f_i + volume2_j * f_j;
+  const double gx = dx * g_scale, gy = dy * g_scale;
+  out.force_x = star.pressure * gx;
+  out.force_y = star.pressure * gy;
+  const double vstar_x = star.velocity * ex, vstar_y = star.velocity * ey;
+  out.work = star.pressure * (vstar_x * gx + vstar_y * gy);
+
+  // 7. Conduction.
+  if (scheme.g1 != 0.0 || scheme.g2 != 0.0) {
+    auto coefficient = [&scheme](const PairParticle& k) {
+      return scheme.g1 * k.h * k.sound_speed +
+             scheme.g2 * k.h * k.h * (std::abs(k.div_v) - k.div_v);
+    };
+    const double h_mean = 0.5 * (i.h + j.h), rho_mean = 0.5 * (i.density + j.density);
+    const double f_mean = Kernel::eval(r2, 1.0 / h_mean).f;
+    out.heat = (coefficient(i) + coefficient(j)) * (i.energy - j.energy) * (r2 * f_mean) /
+               (rho_mean * (r2 + 0.01 * h_mean * h_mean));
+  }
+  return out;
+}
+
+}  // namespace blast::sph

@@ -1,0 +1,213 @@
+// See gsph_solver.hpp.
+#include "sph/gsph_solver.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "run/simulation.hpp"
+#include "sph/density.hpp"
+#include "sph/gradients.hpp"
+#include "sph/kernels.hpp"
+
+namespace blast::sph {
+namespace {
+
+constexpr auto kFrozen = static_cast<std::int8_t>(ParticleRegion::boundary);
+
+/// Runs f(Kernel{}) with the kernel type the parameters name: the choice is made once per
+/// call, outside the loops, and the loops are compiled for each kernel.
+template <class F>
+void with_kernel(SphKernel kernel, F&& f) {
+  if (kernel == SphKernel::gaussian) {
+    f(GaussianKernel{});
+  } else {
+    f(CubicSplineKernel{});
+  }
+}
+
+/// Adds the time since `start` to `total` and restarts the clock.
+void lap(double& total, double& start) {
+  const double now = omp_get_wtime();
+  total += now - start;
+  start = now;
+}
+
+}  // namespace
+
+GsphSolver::GsphSolver(ParticleArrays particles, const Box& box, IdealGas gas, SphParams params)
+    : particles_(std::move(particles)),
+      real_(particles_.size()),
+      box_(box),
+      gas_(gas),
+      params_(params) {
+  with_kernel(params_.kernel, [&](auto kernel) { prepare<decltype(kernel)>(); });
+}
+
+double GsphSolver::kernel_support() const {
+  return params_.kernel == SphKernel::gaussian ? GaussianKernel::support
+                                               : CubicSplineKernel::support;
+}
+
+double GsphSolver::stable_time_step() const {
+  const ParticleArrays& p = particles_;
+  double shortest = std::numeric_limits<double>::infinity();
+  const long count = static_cast<long>(real_);
+#pragma omp parallel for reduction(min \
+                                   : shortest) schedule(static) if (count >= kParallelSimpleLoops)
+  for (long ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (p.region[i] == kFrozen) continue;
+    shortest = std::min(shortest, p.h[i] / p.sound_speed[i]);
+  }
+  return params_.cfl * shortest;
+}
+
+void GsphSolver::advance(double dt) {
+  with_kernel(params_.kernel, [&](auto kernel) { step<decltype(kernel)>(dt); });
+}
+
+template <class Kernel>
+void GsphSolver::step(double dt) {
+  double clock = omp_get_wtime();
+  compute_gradients<Kernel>(particles_, neighbours_);
+  ghosts_.copy_gradients(particles_);
+  lap(times_.gradients, clock);
+
+  PairScheme scheme;
+  scheme.monotonicity = params_.monotonicity;
+  scheme.interpolation = params_.interpolation;
+  scheme.riemann = params_.riemann;
+  scheme.gamma = gas_.gamma;
+  scheme.g1 = params_.conduction_g1;
+  scheme.g2 = params_.conduction_g2;
+  scheme.dt = dt;
+  const ForceCounters f = forces_.compute<Kernel>(particles_, neighbours_, scheme);
+  counters_.pairs += f.pairs;
+  counters_.reconstruction_fallbacks += f.reconstruction_fallbacks;
+  lap(times_.forces, clock);
+
+  integrate(dt);
+  lap(times_.update, clock);
+  ++counters_.steps;
+  prepare<Kernel>();
+}
+
+void GsphSolver::integrate(double dt) {
+  ParticleArrays& p = particles_;
+  const long count = static_cast<long>(real_);
+#pragma omp parallel for schedule(static) if (count >= kParallelSimpleLoops)
+  for (long ii = 0; ii < count; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (p.region[i] == kFrozen) continue;
+    const double half_vx = p.vx[i] + 0.5 * dt * p.ax[i];
+    const double half_vy = p.vy[i] + 0.5 * dt * p.ay[i];
+    p.vx[i] += dt * p.ax[i];
+    p.vy[i] += dt * p.ay[i];
+    p.energy[i] += dt * (p.ae[i] - half_vx * p.ax[i] - half_vy * p.ay[i]);
+    p.x[i] += dt * half_vx;
+    p.y[i] += dt * half_vy;
+  }
+}
+
+void GsphSolver::apply_walls() {
+  ParticleArrays& p = particles_;
+  std::vector<char> keep(real_, 1);
+  bool removed = false;
+  for (std::size_t i = 0; i < real_; ++i) {
+    if (p.region[i] == kFrozen) continue;
+    for (int axis = 0; axis < 2; ++axis) {
+      double& c = axis == 0 ? p.x[i] : p.y[i];
+      double& v = axis == 0 ? p.vx[i] : p.vy[i];
+      const double low = axis == 0 ? box_.x_min : box_.y_min;
+      const double high = axis == 0 ? box_.x_max : box_.y_max;
+      const BoundaryKind low_kind = box_.kind[axis == 0 ? 0 : 2];
+      const BoundaryKind high_kind = box_.kind[axis == 0 ? 1 : 3];
+      if (low_kind == BoundaryKind::periodic) {
+        const double period = high - low;
+        if (c < low) c += period * std::ceil((low - c) / period);
+        if (c >= high) c -= period * std::floor((c - low) / period);
+        continue;
+      }
+      // A particle that overshot a reflecting wall is reflected back (the ghosts' pressure
+      // keeps this rare); one that crossed an outflow side has left the domain.
+      if (c < low) {
+        if (low_kind == BoundaryKind::reflect) {
+          c = 2.0 * low - c, v = -v;
+        } else {
+          keep[i] = 0, removed = true;
+        }
+      } else if (c > high) {
+        if (high_kind == BoundaryKind::reflect) {
+          c = 2.0 * high - c, v = -v;
+        } else {
+          keep[i] = 0, removed = true;
+        }
+      }
+    }
+  }
+  if (removed) {
+    const std::size_t before = real_;
+    p.compact(keep, real_);
+    real_ = p.size();
+    counters_.removed += static_cast<long>(before - real_);
+  }
+}
+
+double GsphSolver::max_smoothing_length() const {
+  double largest = 0.0;
+  const long count = static_cast<long>(real_);
+#pragma omp parallel for reduction(max \
+                                   : largest) schedule(static) if (count >= kParallelSimpleLoops)
+  for (long i = 0; i < count; ++i) largest = std::max(largest, particles_.h[i]);
+  return largest;
+}
+
+void GsphSolver::sort_spatially() {
+  if (real_ == 0) return;
+  // Cell order of a list with cells of about one kernel support: neighbours end up close in
+  // memory, so the gathers of the neighbour loops hit the cache.
+  CellList order_cells;
+  order_cells.build(particles_.x.data(), particles_.y.data(), real_,
+                    kernel_support() * max_smoothing_length(), 1);
+  particles_.permute(order_cells.order());
+}
+
+template <class Kernel>
+void GsphSolver::prepare() {
+  double clock = omp_get_wtime();
+  particles_.resize(real_);  // drop last step's ghosts
+  apply_walls();
+  sort_spatially();
+  lap(times_.walls_and_sort, clock);
+
+  const double support = Kernel::support;
+  const double pilot_reach = 2.0 * support * max_smoothing_length();
+  ghosts_.build(particles_, real_, box_, pilot_reach);
+  lap(times_.ghosts, clock);
+
+  // Pilot density with 2h, then h (Eqs. 19-20).
+  cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(), pilot_reach);
+  update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
+  ghosts_.copy_smoothing_length(particles_);
+  lap(times_.smoothing_length, clock);
+
+  const double reach = support * max_smoothing_length();
+  if (reach > ghosts_.width()) {  // h grew by more than 2x: the ghost layer must widen
+    ghosts_.build(particles_, real_, box_, reach);
+    lap(times_.ghosts, clock);
+  }
+  cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(), reach);
+  build_neighbour_list(cells_, particles_.x.data(), particles_.y.data(), particles_.h.data(), real_,
+                       support, neighbours_);
+  lap(times_.neighbours, clock);
+
+  summation_density<Kernel>(particles_, neighbours_);
+  apply_equation_of_state(particles_, real_, gas_);
+  ghosts_.copy_thermodynamics(particles_);
+  lap(times_.density, clock);
+}
+
+}  // namespace blast::sph

@@ -1,0 +1,93 @@
+// The stand-alone GSPH solver: particles, ghosts, neighbour search and one time step, as PySPH's
+// GSPHScheme with its Euler integrator (the scheme of Myers et al. 2024, sec. 2.2 and 3.2).
+//
+// The state is kept consistent at the current positions: after construction and after every
+// advance(), h, density, pressure and sound speed belong to the positions, velocities and
+// energies of that moment (so observers never see a density one step old). One step:
+//   1. gradients of rho, p, v and div v on the real particles; ghosts copy them (gradients.hpp);
+//   2. GSPH accelerations and energy rates from every pair (gsph_forces.hpp, gsph_pair.hpp);
+//   3. Euler update of the active particles (PySPH's GSPHStep), which conserves the total
+//      energy exactly: v' = v + dt a/2, v <- v + dt a, e <- e + dt (dE/dt - v' . a),
+//      x <- x + dt v';
+//   4. walls: periodic wrap, reflection at reflecting walls, removal of active particles that
+//      left through an outflow side;
+//   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
+//   6. ghosts; pilot density with 2h and h = eta (m / rho~)^(1/2); neighbour lists; summation
+//      density; EOS (density.hpp).
+// Frozen boundary particles hold position, velocity, density, pressure, energy and h.
+#pragma once
+
+#include <cstddef>
+
+#include "eos/ideal_gas.hpp"
+#include "sph/cell_list.hpp"
+#include "sph/ghosts.hpp"
+#include "sph/gsph_forces.hpp"
+#include "sph/neighbour_list.hpp"
+#include "sph/particles.hpp"
+#include "sph/sph_params.hpp"
+
+namespace blast::sph {
+
+/// Wall-clock seconds spent in each part of the step, summed over the run.
+struct StageTimes {
+  double walls_and_sort = 0.0, ghosts = 0.0, smoothing_length = 0.0, neighbours = 0.0,
+         density = 0.0, gradients = 0.0, forces = 0.0, update = 0.0;
+  [[nodiscard]] double total() const {
+    return walls_and_sort + ghosts + smoothing_length + neighbours + density + gradients + forces +
+           update;
+  }
+};
+
+struct SolverCounters {
+  long steps = 0;
+  long pairs = 0;                     ///< pair evaluations in the force loop
+  long reconstruction_fallbacks = 0;  ///< pairs whose reconstructed rho or p was reset
+  long removed = 0;                   ///< active particles that left through an outflow side
+};
+
+class GsphSolver {
+ public:
+  /// `particles` holds real particles only (active and frozen). Computes h, rho, p, c.
+  GsphSolver(ParticleArrays particles, const Box& box, IdealGas gas, SphParams params);
+
+  /// cfl min(h / c) over the active particles.
+  [[nodiscard]] double stable_time_step() const;
+  void advance(double dt);
+
+  [[nodiscard]] const ParticleArrays& particles() const { return particles_; }
+  /// Real particles: the first real_count() entries of particles() (ghosts follow).
+  [[nodiscard]] std::size_t real_count() const { return real_; }
+  [[nodiscard]] std::size_t ghost_count() const { return ghosts_.size(); }
+  [[nodiscard]] const NeighbourList& neighbours() const { return neighbours_; }
+  [[nodiscard]] const IdealGas& gas() const { return gas_; }
+  [[nodiscard]] const SphParams& params() const { return params_; }
+  [[nodiscard]] const Box& box() const { return box_; }
+  [[nodiscard]] const SolverCounters& counters() const { return counters_; }
+  [[nodiscard]] const StageTimes& stage_times() const { return times_; }
+  [[nodiscard]] double kernel_support() const;
+
+ private:
+  template <class Kernel>
+  void prepare();
+  template <class Kernel>
+  void step(double dt);
+  void apply_walls();
+  void sort_spatially();
+  void integrate(double dt);
+  [[nodiscard]] double max_smoothing_length() const;
+
+  ParticleArrays particles_;
+  std::size_t real_ = 0;
+  Box box_;
+  IdealGas gas_;
+  SphParams params_;
+  GhostLayer ghosts_;
+  CellList cells_;
+  NeighbourList neighbours_;
+  ForceLoop forces_;
+  SolverCounters counters_;
+  StageTimes times_;
+};
+
+}  // namespace blast::sph

@@ -1,0 +1,28 @@
+// Neighbour lists in compressed-row form, built from a CellList: for each owner particle i, every
+// j != i with r_ij < support max(h_i, h_j). That is the set of pairs that interact in GSPH, where
+// the force of a pair uses both grad W(h_i) and grad W(h_j) (Eq. 17), so the relation is
+// symmetric: j is in i's list exactly when i is in j's (for real i and j).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sph/cell_list.hpp"
+
+namespace blast::sph {
+
+struct NeighbourList {
+  std::vector<std::uint32_t> offset;  ///< owners + 1 entries: i's neighbours are
+  std::vector<std::uint32_t> index;   ///< index[offset[i]] .. index[offset[i + 1] - 1]
+
+  [[nodiscard]] std::size_t owners() const { return offset.empty() ? 0 : offset.size() - 1; }
+  [[nodiscard]] std::size_t pairs() const { return index.size(); }
+};
+
+/// Lists for owners 0 .. owners - 1 among all points of `cells` (built on x, y). The cell list's
+/// radius must be at least support * max(h).
+void build_neighbour_list(const CellList& cells, const double* x, const double* y, const double* h,
+                          std::size_t owners, double support, NeighbourList& list);
+
+}  // namespace blast::sph

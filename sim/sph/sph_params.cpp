@@ -1,0 +1,85 @@
+// The [sph] section: parameters of the GSPH solver. The list below is the single source of the
+// keys, their defaults (which must agree with SphParams' member initialisers; a test checks it)
+// and their docs. Defaults are the paper's runs (Myers et al. 2024, Table 1 and sec. 3.2).
+#include "sph/sph_params.hpp"
+
+#include "scene/section_io.hpp"
+
+namespace blast {
+
+const SectionSpec& sph_section() {
+  static const SectionSpec spec{
+      "sph",
+      "Particle solver: Godunov SPH (Inutsuka 2002; Puri & Ramachandran 2014), used when "
+      "[scene] method = \"sph\".",
+      false,
+      {real_param("particle_spacing", k_unset, "length [m]",
+                  "lattice spacing of the initial particles; default: [domain] cell_size",
+                  greater_than(0.0)),
+       string_param("kernel", "\"gaussian\"",
+                    "smoothing kernel: Gaussian cut at 3h (paper Eq. 22) or cubic spline",
+                    {"gaussian", "cubic-spline"}),
+       real_param("kernel_factor", "1.5", "-",
+                  "eta of h = eta (m / rho)^(1/2) (paper Eq. 20, Table 1)", greater_than(0.0)),
+       string_param("riemann", "\"exact\"", "Riemann solver between each particle pair",
+                    {"exact", "hllc"}),
+       integer_param("monotonicity", "2", "-",
+                     "slope limiter: 0 first order, 1 Inutsuka 2002, 2 Iwasaki & Inutsuka 2011",
+                     in_range({0.0, true}, {2.0, true})),
+       string_param("interpolation", "\"linear\"",
+                    "specific-volume interpolation: delta (1/rho^2) or linear in 1/rho",
+                    {"delta", "linear"}),
+       real_param("g1", "0.25", "-", "ADKE-style conduction: sound-speed term (paper Eq. 21)",
+                  at_least(0.0)),
+       real_param("g2", "0.5", "-", "ADKE-style conduction: compression term (paper Eq. 21)",
+                  at_least(0.0)),
+       real_param("cfl", "0.5", "-", "Courant number: dt = cfl min(h / c)",
+                  in_range({0.0, false}, {1.0, true})),
+       real_param("radial_velocity", "0.0", "velocity [m/s]",
+                  "adds radial_velocity (x - c) / |x - c| to the initial velocities (Noh: -1)"),
+       real_array_param("radial_center", 2, k_unset, "length [m]",
+                        "the centre c of radial_velocity; default: the domain centre")},
+      {}};
+  return spec;
+}
+
+std::string_view sph_kernel_name(SphKernel kernel) {
+  return kernel == SphKernel::gaussian ? "gaussian" : "cubic-spline";
+}
+
+std::string_view sph_interpolation_name(SphInterpolation interpolation) {
+  return interpolation == SphInterpolation::delta ? "delta" : "linear";
+}
+
+SphParams read_sph_params(SectionReader& in) {
+  SphParams p;
+  p.particle_spacing = in.optional_real("particle_spacing");
+  p.kernel = in.string("kernel") == "cubic-spline" ? SphKernel::cubic_spline : SphKernel::gaussian;
+  p.kernel_factor = in.real("kernel_factor");
+  p.riemann = in.string("riemann") == "hllc" ? RiemannSolverKind::hllc : RiemannSolverKind::exact;
+  p.monotonicity = static_cast<SphMonotonicity>(in.small_integer("monotonicity"));
+  p.interpolation =
+      in.string("interpolation") == "delta" ? SphInterpolation::delta : SphInterpolation::linear;
+  p.conduction_g1 = in.real("g1");
+  p.conduction_g2 = in.real("g2");
+  p.cfl = in.real("cfl");
+  p.radial_velocity = in.real("radial_velocity");
+  p.radial_center = in.optional_real_array<2>("radial_center");
+  return p;
+}
+
+void write_sph_params(const SphParams& p, SectionWriter& out) {
+  if (p.particle_spacing) out.real("particle_spacing", *p.particle_spacing);
+  out.string("kernel", sph_kernel_name(p.kernel));
+  out.real("kernel_factor", p.kernel_factor);
+  out.string("riemann", p.riemann == RiemannSolverKind::hllc ? "hllc" : "exact");
+  out.integer("monotonicity", static_cast<int>(p.monotonicity));
+  out.string("interpolation", sph_interpolation_name(p.interpolation));
+  out.real("g1", p.conduction_g1);
+  out.real("g2", p.conduction_g2);
+  out.real("cfl", p.cfl);
+  out.real("radial_velocity", p.radial_velocity);
+  if (p.radial_center) out.reals("radial_center", *p.radial_center);
+}
+
+}  // namespace blast

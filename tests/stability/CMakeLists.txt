@@ -1,0 +1,1 @@
+blast_add_test(test_stability_fvm stability fvm_shock_tubes_test.cpp fvm_2d_test.cpp)
