@@ -1,1 +1,1 @@
-blast_add_test(test_reference unit sedov_taylor_test.cpp)
+blast_add_test(test_reference unit sedov_taylor_test.cpp radial_solver_test.cpp)
