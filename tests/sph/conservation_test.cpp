@@ -25,7 +25,7 @@ Scene boxed_blast(BoundaryKind boundary, int cells, long steps) {
   charge.radius = 0.15;
   charge.state = {2.0, 0.0, 0.0, 1.0};
   s.regions.push_back(charge);
-  s.time.end_time = 1.0;
+  s.time.end_time = 100.0;  // the step count ends the run
   s.time.max_steps = steps;
   return s;
 }
