@@ -10,4 +10,5 @@ target_sources(blast_sim PRIVATE
   scene_parser.cpp
   scene_resolved.cpp
   scene_help.cpp
+  render_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../fvm/fvm_params.cpp)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "riemann/riemann_types.hpp"
+#include "scene/render_controls.hpp"
 #include "sph/sph_params.hpp"
 
 namespace blast {
@@ -130,6 +131,8 @@ struct Scene {
   OutputControls output;
   ProbeControls probes;
   Reference reference;
+  RenderControls render;           ///< [render]: frames (render/)
+  std::vector<Lineout> lineouts;   ///< [[lineout]]: profiles along segments (render/)
   friend bool operator==(const Scene&, const Scene&) = default;
 };
 

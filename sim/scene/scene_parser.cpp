@@ -14,6 +14,7 @@
 
 #include "fvm/fvm_params.hpp"
 #include "scene/param_spec.hpp"
+#include "scene/render_params.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/section_io.hpp"
 #include "sph/sph_params.hpp"
@@ -347,6 +348,11 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   scene.output = read_output(ctx, scene.time.end_time);
   scene.probes = read_probes(ctx, scene);
   scene.reference = read_reference(ctx, scene.domain);
+  SectionReader render = ctx.reader("render");
+  scene.render = read_render_controls(render, ctx.domain_ok ? &scene.domain : nullptr);
+  scene.lineouts =
+      read_lineouts(ctx.broken.contains("lineout") ? nullptr : root["lineout"].as_array(),
+                    source_name, log, ctx.domain_ok ? &scene.domain : nullptr);
 
   if (!log.empty()) throw SceneError(log.problems());
   return scene;

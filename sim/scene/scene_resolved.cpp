@@ -5,6 +5,7 @@
 
 #include "fvm/fvm_params.hpp"
 #include "scene/param_spec.hpp"
+#include "scene/render_params.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/section_io.hpp"
 #include "sph/sph_params.hpp"
@@ -95,6 +96,8 @@ std::string resolved_scene_toml(const Scene& scene) {
     out.string("direction", scene.reference.direction);
     out.real("position", scene.reference.position);
   });
+  section("render", [&](SectionWriter& out) { write_render_controls(scene.render, out); });
+  text += lineouts_text(scene.lineouts);
   return text;
 }
 

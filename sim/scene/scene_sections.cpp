@@ -7,6 +7,7 @@
 
 #include "fvm/fvm_params.hpp"
 #include "scene/param_spec.hpp"
+#include "scene/render_params.hpp"
 #include "sph/sph_params.hpp"
 
 namespace blast {
@@ -157,7 +158,7 @@ SectionSpec reference_section() {
 const std::vector<SectionSpec>& scene_sections() {
   static const std::vector<SectionSpec> sections{
       scene_section(), domain_section(), gas_section(),    ambient_section(), region_section(),
-      fvm_section(),   sph_section(),    time_section(),   output_section(), probes_section(),  reference_section()};
+      fvm_section(),   sph_section(),    time_section(),   output_section(), probes_section(),  reference_section(), render_section(), lineout_section()};
   return sections;
 }
 
