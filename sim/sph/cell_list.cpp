@@ -7,15 +7,13 @@
 
 namespace blast::sph {
 
-void CellList::build(const double* x, const double* y, std::size_t n, double radius, int reach) {
-  if (!(radius > 0.0) || !std::isfinite(radius)) {
-    throw std::invalid_argument("cell list: the search radius must be positive and finite");
+void CellList::build(const double* x, const double* y, std::size_t n, double cell_size) {
+  if (!(cell_size > 0.0) || !std::isfinite(cell_size)) {
+    throw std::invalid_argument("cell list: the cell size must be positive and finite");
   }
   if (n >= std::numeric_limits<std::uint32_t>::max()) {
     throw std::length_error("cell list: too many particles for 32-bit indices");
   }
-  radius_ = radius;
-  reach_ = reach;
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   double y_min = x_min, y_max = x_max;
   for (std::size_t k = 0; k < n; ++k) {
@@ -23,9 +21,8 @@ void CellList::build(const double* x, const double* y, std::size_t n, double rad
     y_min = std::min(y_min, y[k]), y_max = std::max(y_max, y[k]);
   }
   if (n == 0) x_min = x_max = y_min = y_max = 0.0;
-  // Cells of radius / reach; coarser if a few stray particles would make the grid huge (the
-  // search stays correct for any cell size >= radius / reach).
-  double cell = radius / reach;
+  // Coarser cells if a few stray particles would make the grid huge (any cell size is correct).
+  double cell = cell_size;
   const double cells_wanted = (x_max - x_min) / cell * ((y_max - y_min) / cell);
   const double cells_allowed = 4.0 * static_cast<double>(n) + 1024.0;
   if (cells_wanted > cells_allowed) cell *= std::sqrt(cells_wanted / cells_allowed);
@@ -51,9 +48,11 @@ void CellList::build(const double* x, const double* y, std::size_t n, double rad
   for (std::size_t k = 0; k < n; ++k) order_[next[cell_of[k]]++] = static_cast<std::uint32_t>(k);
   sorted_x_.resize(n);
   sorted_y_.resize(n);
+  sorted_cell_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     sorted_x_[k] = x[order_[k]];
     sorted_y_[k] = y[order_[k]];
+    sorted_cell_[k] = cell_of[order_[k]];
   }
 }
 

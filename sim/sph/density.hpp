@@ -17,7 +17,7 @@
 namespace blast::sph {
 
 /// Steps 1-2 for the active particles among [0, real): the pilot sums scan `cells`, built on
-/// every particle (ghosts included) with a radius of at least 2 support max(h).
+/// every particle (ghosts included).
 template <class Kernel>
 void update_smoothing_lengths(ParticleArrays& particles, std::size_t real, const CellList& cells,
                               double kernel_factor);

@@ -65,6 +65,16 @@ double GsphSolver::stable_time_step() const {
   return params_.cfl * shortest;
 }
 
+ParticleArrays& GsphSolver::edit_particles() {
+  particles_.resize(real_);
+  return particles_;
+}
+
+void GsphSolver::refresh() {
+  real_ = particles_.size();
+  with_kernel(params_.kernel, [&](auto kernel) { prepare<decltype(kernel)>(); });
+}
+
 void GsphSolver::advance(double dt) {
   with_kernel(params_.kernel, [&](auto kernel) { step<decltype(kernel)>(dt); });
 }
@@ -156,6 +166,15 @@ void GsphSolver::apply_walls() {
   }
 }
 
+double GsphSolver::min_smoothing_length() const {
+  double smallest = std::numeric_limits<double>::infinity();
+  const long count = static_cast<long>(real_);
+#pragma omp parallel for reduction(min \
+                                   : smallest) schedule(static) if (count >= kParallelSimpleLoops)
+  for (long i = 0; i < count; ++i) smallest = std::min(smallest, particles_.h[i]);
+  return std::isfinite(smallest) ? smallest : 1.0;
+}
+
 double GsphSolver::max_smoothing_length() const {
   double largest = 0.0;
   const long count = static_cast<long>(real_);
@@ -171,7 +190,7 @@ void GsphSolver::sort_spatially() {
   // memory, so the gathers of the neighbour loops hit the cache.
   CellList order_cells;
   order_cells.build(particles_.x.data(), particles_.y.data(), real_,
-                    kernel_support() * max_smoothing_length(), 1);
+                    kernel_support() * min_smoothing_length());
   particles_.permute(order_cells.order());
 }
 
@@ -188,8 +207,10 @@ void GsphSolver::prepare() {
   ghosts_.build(particles_, real_, box_, pilot_reach);
   lap(times_.ghosts, clock);
 
-  // Pilot density with 2h, then h (Eqs. 19-20).
-  cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(), pilot_reach);
+  // Pilot density with 2h, then h (Eqs. 19-20). Queries of radius 2 support h_i span about
+  // five cells of support h_min per axis.
+  cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
+               support * min_smoothing_length());
   update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
   ghosts_.copy_smoothing_length(particles_);
   lap(times_.smoothing_length, clock);
@@ -199,7 +220,8 @@ void GsphSolver::prepare() {
     ghosts_.build(particles_, real_, box_, reach);
     lap(times_.ghosts, clock);
   }
-  cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(), reach);
+  cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
+               0.5 * support * min_smoothing_length());
   build_neighbour_list(cells_, particles_.x.data(), particles_.y.data(), particles_.h.data(), real_,
                        support, neighbours_);
   lap(times_.neighbours, clock);

@@ -56,6 +56,12 @@ class GsphSolver {
   void advance(double dt);
 
   [[nodiscard]] const ParticleArrays& particles() const { return particles_; }
+  /// The real particles (ghosts dropped) for a coupling that injects, removes or resets them
+  /// (the hybrid); call refresh() before the next stable_time_step() or advance().
+  [[nodiscard]] ParticleArrays& edit_particles();
+  /// After edit_particles(): every array has the new particle count; recomputes ghosts, h,
+  /// neighbours, density and the EOS at the current positions.
+  void refresh();
   /// Real particles: the first real_count() entries of particles() (ghosts follow).
   [[nodiscard]] std::size_t real_count() const { return real_; }
   [[nodiscard]] std::size_t ghost_count() const { return ghosts_.size(); }
@@ -76,6 +82,7 @@ class GsphSolver {
   void sort_spatially();
   void integrate(double dt);
   [[nodiscard]] double max_smoothing_length() const;
+  [[nodiscard]] double min_smoothing_length() const;
 
   ParticleArrays particles_;
   std::size_t real_ = 0;

@@ -1,7 +1,11 @@
-// See neighbour_list.hpp. Two passes over the candidates (count, then fill) so that the lists
-// land in one array without locks; the candidate scans are contiguous and cheap next to the pair
-// work that follows.
+// See neighbour_list.hpp. The relation r_ij < support max(h_i, h_j) is the union of two gather
+// relations, "j within i's support" and "i within j's support". Each point gathers within its
+// own support (a query whose radius is its own, so dense regions of small h scan few cells);
+// the pairs that only the other side's support covers are then added to the owner's list in
+// reverse. Counting first and filling second lands the lists in one array without locks.
 #include "sph/neighbour_list.hpp"
+
+#include <omp.h>
 
 #include <algorithm>
 
@@ -10,17 +14,16 @@
 namespace blast::sph {
 namespace {
 
-/// Calls found(j) for each neighbour j of owner i, in cell order.
+/// Calls found(k) for each point within support * hi of (xi, yi), k its index in cell order.
 template <class Found>
-void scan_neighbours(const CellList& cells, const double* h_sorted, double xi, double yi, double hi,
-                     double support, Found&& found) {
-  const std::vector<double>& sx = cells.sorted_x();
-  const std::vector<double>& sy = cells.sorted_y();
-  cells.for_each_range(xi, yi, [&](std::uint32_t begin, std::uint32_t end) {
+void gather(const CellList& cells, double xi, double yi, double hi, double support, Found&& found) {
+  const double reach = support * hi, reach2 = reach * reach;
+  const double* sx = cells.sorted_x().data();
+  const double* sy = cells.sorted_y().data();
+  cells.for_each_range(xi, yi, reach, [&](std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t k = begin; k < end; ++k) {
       const double dx = sx[k] - xi, dy = sy[k] - yi;
-      const double reach = support * std::max(hi, h_sorted[k]);
-      if (dx * dx + dy * dy < reach * reach) found(k);
+      if (dx * dx + dy * dy < reach2) found(k);
     }
   });
 }
@@ -30,27 +33,70 @@ void scan_neighbours(const CellList& cells, const double* h_sorted, double xi, d
 void build_neighbour_list(const CellList& cells, const double* x, const double* y, const double* h,
                           std::size_t owners, double support, NeighbourList& list) {
   const std::vector<std::uint32_t>& order = cells.order();
-  const std::size_t n = cells.size();
-  std::vector<double> h_sorted(n);
-  for (std::size_t k = 0; k < n; ++k) h_sorted[k] = h[order[k]];
-
-  list.offset.assign(owners + 1, 0);
+  const long points = static_cast<long>(cells.size());
   const long count = static_cast<long>(owners);
-#pragma omp parallel for schedule(static, 512) if (count >= kParallelPairLoops)
-  for (long i = 0; i < count; ++i) {
+
+  // 1. Every point's gather list (ghosts too: a ghost of large h can reach a real particle).
+  NeighbourList own;
+  own.offset.assign(static_cast<std::size_t>(points) + 1, 0);
+#pragma omp parallel for schedule(static, 512) if (points >= kParallelPairLoops)
+  for (long a = 0; a < points; ++a) {
     std::uint32_t found = 0;
-    scan_neighbours(cells, h_sorted.data(), x[i], y[i], h[i], support,
-                    [&](std::uint32_t k) { found += order[k] != static_cast<std::uint32_t>(i); });
-    list.offset[static_cast<std::size_t>(i) + 1] = found;
+    gather(cells, x[a], y[a], h[a], support,
+           [&](std::uint32_t k) { found += order[k] != static_cast<std::uint32_t>(a); });
+    own.offset[static_cast<std::size_t>(a) + 1] = found;
   }
-  for (std::size_t i = 0; i < owners; ++i) list.offset[i + 1] += list.offset[i];
-  list.index.resize(list.offset[owners]);
-#pragma omp parallel for schedule(static, 512) if (count >= kParallelPairLoops)
-  for (long i = 0; i < count; ++i) {
-    std::uint32_t* out = list.index.data() + list.offset[static_cast<std::size_t>(i)];
-    scan_neighbours(cells, h_sorted.data(), x[i], y[i], h[i], support, [&](std::uint32_t k) {
-      if (order[k] != static_cast<std::uint32_t>(i)) *out++ = order[k];
+  for (long a = 0; a < points; ++a) own.offset[a + 1] += own.offset[a];
+  own.index.resize(own.offset.back());
+#pragma omp parallel for schedule(static, 512) if (points >= kParallelPairLoops)
+  for (long a = 0; a < points; ++a) {
+    std::uint32_t* out = own.index.data() + own.offset[static_cast<std::size_t>(a)];
+    gather(cells, x[a], y[a], h[a], support, [&](std::uint32_t k) {
+      if (order[k] != static_cast<std::uint32_t>(a)) *out++ = order[k];
     });
+  }
+
+  // 2. Pairs (b, a) where a gathered owner b but b's own support does not reach a.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> reverse;
+#pragma omp parallel if (points >= kParallelPairLoops)
+  {
+#pragma omp single
+    reverse.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    auto& mine = reverse[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static, 512)
+    for (long a = 0; a < points; ++a) {
+      for (std::uint32_t n = own.offset[a]; n < own.offset[a + 1]; ++n) {
+        const std::uint32_t b = own.index[n];
+        if (b >= owners) continue;
+        const double dx = x[a] - x[b], dy = y[a] - y[b];
+        const double reach = support * h[b];
+        if (!(dx * dx + dy * dy < reach * reach))
+          mine.emplace_back(b, static_cast<std::uint32_t>(a));
+      }
+    }
+  }
+
+  // 3. Each owner's list: its gather list, then its reverse pairs.
+  std::vector<std::uint32_t> extra(owners + 1, 0);
+  for (const auto& part : reverse) {
+    for (const auto& [b, a] : part) ++extra[b + 1];
+  }
+  list.offset.assign(owners + 1, 0);
+  for (std::size_t i = 0; i < owners; ++i) {
+    list.offset[i + 1] = list.offset[i] + (own.offset[i + 1] - own.offset[i]) + extra[i + 1];
+  }
+  list.index.resize(list.offset[owners]);
+#pragma omp parallel for schedule(static, 512) if (count >= kParallelSimpleLoops)
+  for (long i = 0; i < count; ++i) {
+    std::copy(own.index.begin() + own.offset[i], own.index.begin() + own.offset[i + 1],
+              list.index.begin() + list.offset[i]);
+  }
+  std::vector<std::uint32_t> next(owners);
+  for (std::size_t i = 0; i < owners; ++i) {
+    next[i] = list.offset[i] + (own.offset[i + 1] - own.offset[i]);
+  }
+  for (const auto& part : reverse) {
+    for (const auto& [b, a] : part) list.index[next[b]++] = a;
   }
 }
 

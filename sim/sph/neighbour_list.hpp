@@ -20,8 +20,7 @@ struct NeighbourList {
   [[nodiscard]] std::size_t pairs() const { return index.size(); }
 };
 
-/// Lists for owners 0 .. owners - 1 among all points of `cells` (built on x, y). The cell list's
-/// radius must be at least support * max(h).
+/// Lists for owners 0 .. owners - 1 among all points of `cells` (built on x, y, any cell size).
 void build_neighbour_list(const CellList& cells, const double* x, const double* y, const double* h,
                           std::size_t owners, double support, NeighbourList& list);
 

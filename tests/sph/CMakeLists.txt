@@ -3,4 +3,5 @@
 # about a minute together on two cores).
 blast_add_test(test_sph_unit unit kernel_test.cpp neighbour_test.cpp pair_test.cpp
                sph_scene_test.cpp)
-blast_add_test(test_sph_regression regression conservation_test.cpp sod_test.cpp)
+blast_add_test(test_sph_regression regression conservation_test.cpp sod_test.cpp sedov_test.cpp
+               noh_test.cpp toro_test.cpp)

@@ -1,6 +1,7 @@
 // Conservation: in a periodic box GSPH conserves mass, momentum and total energy to round-off
 // (each pair is evaluated once and applied with opposite signs, and the Euler step with the
-// time-centred velocity conserves energy exactly); reflecting walls keep every particle in.
+// time-centred velocity conserves energy exactly); reflecting walls keep every particle in and
+// conserve energy to round-off as well.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
@@ -85,8 +86,9 @@ TEST_CASE("reflecting walls keep every particle in the box", "[sph][conservation
     REQUIRE(p.position_y[i] >= 0.0);
     REQUIRE(p.position_y[i] <= 1.0);
   }
-  // Mirror ghosts take no reaction, so a wall is not exactly energy-neutral; it is close.
+  // A ghost takes no reaction, but the pair (i, mirror of k) is the mirror image of the pair
+  // (k, mirror of i): their work cancels, so the walls conserve energy to round-off too.
   std::cout << "SPH reflecting box, 80 steps: relative energy change "
             << relative(before.energy, after.energy, before.energy) << "\n";
-  CHECK(relative(before.energy, after.energy, before.energy) < 1e-3);
+  CHECK(relative(before.energy, after.energy, before.energy) < 1e-12);
 }

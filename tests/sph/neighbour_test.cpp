@@ -27,10 +27,10 @@ std::vector<std::uint32_t> brute_force(const PointSet& s, std::size_t i, double 
   return found;
 }
 
-void check_against_brute_force(const PointSet& s, std::size_t owners, double support, int reach) {
-  const double h_max = *std::max_element(s.h.begin(), s.h.end());
+void check_against_brute_force(const PointSet& s, std::size_t owners, double support,
+                               double cell_size) {
   CellList cells;
-  cells.build(s.x.data(), s.y.data(), s.x.size(), support * h_max, reach);
+  cells.build(s.x.data(), s.y.data(), s.x.size(), cell_size);
   NeighbourList list;
   build_neighbour_list(cells, s.x.data(), s.y.data(), s.h.data(), owners, support, list);
   REQUIRE(list.owners() == owners);
@@ -57,9 +57,10 @@ TEST_CASE("neighbour lists equal brute force on random points", "[sph][neighbour
     s.y.push_back(0.5 * position(rng));
     s.h.push_back(0.03 * spread(rng));
   }
-  for (int reach : {1, 2, 3}) {
-    check_against_brute_force(s, s.x.size(), 3.0, reach);
-    check_against_brute_force(s, 1000, 2.0, reach);  // owners are a prefix, as real particles
+  // Cells from a fraction of the smallest support to several times the largest.
+  for (double cell_size : {0.01, 0.03, 0.09, 0.5}) {
+    check_against_brute_force(s, s.x.size(), 3.0, cell_size);
+    check_against_brute_force(s, 1000, 2.0, cell_size);  // owners are a prefix, as real ones
   }
 }
 
@@ -70,11 +71,12 @@ TEST_CASE("neighbour lists equal brute force on a lattice", "[sph][neighbours]")
     for (int i = 0; i < 50; ++i) {
       s.x.push_back((i + 0.5) * dx);
       s.y.push_back((j + 0.5) * dx);
-      s.h.push_back(1.5 * dx * (1.0 + 0.2 * ((i / 10 + j / 10) % 2)));  // two values of h
+      // Smoothing lengths differing by 4x between patches, as across a shock.
+      s.h.push_back(1.5 * dx * (1.0 + 3.0 * ((i / 10 + j / 10) % 2)));
     }
   }
-  check_against_brute_force(s, s.x.size(), 3.0, 2);
-  check_against_brute_force(s, s.x.size(), 2.0, 1);
+  check_against_brute_force(s, s.x.size(), 3.0, 0.5 * 3.0 * 1.5 * dx);
+  check_against_brute_force(s, s.x.size(), 2.0, 0.1);
 }
 
 TEST_CASE("a stray particle far away does not blow up the cell grid", "[sph][neighbours]") {
@@ -85,5 +87,5 @@ TEST_CASE("a stray particle far away does not blow up the cell grid", "[sph][nei
     s.h.push_back(0.015);
   }
   s.x.push_back(1e7), s.y.push_back(-1e7), s.h.push_back(0.015);
-  check_against_brute_force(s, 200, 3.0, 2);
+  check_against_brute_force(s, 200, 3.0, 0.02);
 }
