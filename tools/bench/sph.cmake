@@ -1,0 +1,5 @@
+# bench_sph: particle-updates per second of one GSPH step (tools/bench/sph_benchmark.cpp).
+# Included from tools/bench/CMakeLists.txt: include(${CMAKE_CURRENT_SOURCE_DIR}/sph.cmake)
+add_executable(bench_sph ${CMAKE_CURRENT_LIST_DIR}/sph_benchmark.cpp)
+target_link_libraries(bench_sph PRIVATE blast_sim benchmark::benchmark)
+target_compile_options(bench_sph PRIVATE ${BLAST_OPT_FLAGS})
