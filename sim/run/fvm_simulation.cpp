@@ -1,7 +1,9 @@
 // See fvm_simulation.hpp.
 #include "run/fvm_simulation.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "fvm/health_check.hpp"
 #include "fvm/initial_conditions.hpp"
@@ -89,6 +91,44 @@ std::vector<std::pair<std::string, double>> FvmSimulation::counters() const {
   return {{"fvm traced face states reset to cell values",
            static_cast<double>(f.traced_face_states)},
           {"fvm transverse corrections dropped", static_cast<double>(f.transverse_corrections)}};
+}
+
+void FvmSimulation::restore(const StateSnapshot& snapshot) {
+  if (!snapshot.grid) throw std::runtime_error("the state has no grid to restore the FVM from");
+  if (snapshot.particles) {
+    throw std::runtime_error("the state has particles; the stand-alone FVM cannot restore them");
+  }
+  const StateSnapshot::Grid& s = *snapshot.grid;
+  const GridGeometry& g = solver_.geometry();
+  if (s.nx != g.nx || s.ny != g.ny || s.x_min != g.x_min || s.y_min != g.y_min || s.dx != g.dx ||
+      s.dy != g.dy) {
+    std::ostringstream why;
+    why.precision(17);
+    why << "the state's grid (" << s.nx << " x " << s.ny << " cells of " << s.dx << " x " << s.dy
+        << " from (" << s.x_min << ", " << s.y_min << ")) is not the scene's (" << g.nx << " x "
+        << g.ny << " cells of " << g.dx << " x " << g.dy << " from (" << g.x_min << ", "
+        << g.y_min << "))";
+    throw std::runtime_error(why.str());
+  }
+  if (snapshot.gamma != solver_.gas().gamma) {
+    throw std::runtime_error("the state's gamma " + std::to_string(snapshot.gamma) +
+                             " is not the scene's " + std::to_string(solver_.gas().gamma));
+  }
+  const std::size_t cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  ConservedFields& u = solver_.conserved();
+  const std::pair<const std::vector<double>*, CellField*> fields[] = {
+      {&s.density, &u.density},
+      {&s.momentum_x, &u.momentum_x},
+      {&s.momentum_y, &u.momentum_y},
+      {&s.energy, &u.energy}};
+  for (const auto& [from, to] : fields) {
+    if (from->size() != cells) throw std::runtime_error("the state's grid fields are incomplete");
+    for (int j = 0; j < g.ny; ++j) {
+      std::copy_n(from->data() + static_cast<std::size_t>(j) * g.nx, g.nx,
+                  to->data() + g.index(0, j));
+    }
+  }
+  solver_.update_primitives();
 }
 
 }  // namespace blast

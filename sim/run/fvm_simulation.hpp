@@ -23,6 +23,9 @@ class FvmSimulation final : public Simulation {
   [[nodiscard]] std::optional<GridView> grid() const override;
   [[nodiscard]] std::vector<PlanItem> plan() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+  /// Takes the snapshot's interior cells; the grid (extent, cells) and gamma must be the
+  /// scene's. Ghost cells and primitives are recomputed from them, as every step does.
+  void restore(const StateSnapshot& snapshot) override;
 
   [[nodiscard]] CtuSolver& solver() { return solver_; }
   [[nodiscard]] const CtuSolver& solver() const { return solver_; }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,31 @@ struct ParticleView {
   const std::int8_t* region = nullptr;
 };
 
+/// A saved state as a method gets it back for a restart (sim/io reads it from a state file):
+/// the grid's interior cells only, row-major with y slowest ([ny][nx]), and the particles as
+/// arrays of equal length. Absent parts are absent, as in the file.
+struct StateSnapshot {
+  double time = 0.0;
+  long step = 0;
+  double dt = 0.0;                            ///< the last step taken
+  std::optional<double> growth_reference_dt;  ///< TimeControl::growth_reference_dt
+  double gamma = 1.4;
+  struct Grid {
+    int nx = 0, ny = 0;
+    double x_min = 0.0, y_min = 0.0, dx = 0.0, dy = 0.0;
+    std::vector<double> density, momentum_x, momentum_y, energy;
+    std::vector<std::int8_t> region;  ///< CellRegion per cell; empty when not saved
+  };
+  struct Particles {
+    std::vector<std::int64_t> id;
+    std::vector<double> position_x, position_y, velocity_x, velocity_y, density, pressure,
+        internal_energy, mass, smoothing_length;
+    std::vector<std::int8_t> region;  ///< ParticleRegion
+  };
+  std::optional<Grid> grid;
+  std::optional<Particles> particles;
+};
+
 /// One line of the plan printed by `blast run --plan`.
 struct PlanItem {
   std::string what;
@@ -75,6 +101,11 @@ class Simulation {
   [[nodiscard]] virtual std::vector<PlanItem> plan() const = 0;
   /// Method-specific counters for the log (e.g. positivity fallbacks), as "name value" lines.
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> counters() const = 0;
+  /// Replaces the state by a saved one (restart), so that the next steps are the ones the saved
+  /// run would have taken. Throws std::runtime_error when the snapshot does not fit the method.
+  virtual void restore(const StateSnapshot&) {
+    throw std::runtime_error("restart is not supported for method " + method_name());
+  }
 };
 
 }  // namespace blast

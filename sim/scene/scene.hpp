@@ -104,6 +104,16 @@ struct ProbeControls {
   friend bool operator==(const ProbeControls&, const ProbeControls&) = default;
 };
 
+/// [states]: HDF5 state files at the outputs (sim/io), for replay, ParaView and restarts.
+struct StateControls {
+  bool enabled = false;
+  int compression = 0;      ///< 0: none; 1-9: shuffle + gzip at that level (about 10x slower)
+  bool primitives = false;  ///< also write velocity_x, velocity_y, pressure
+  int every_outputs = 1;    ///< a state at every n-th output time (the first and last always)
+  std::optional<double> wall_interval;  ///< also a restart state after this much wall time
+  friend bool operator==(const StateControls&, const StateControls&) = default;
+};
+
 /// An analytic answer the scene can be checked against.
 enum class ReferenceKind { none, riemann, sedov };
 struct Reference {
@@ -130,6 +140,7 @@ struct Scene {
   TimeControls time;
   OutputControls output;
   ProbeControls probes;
+  StateControls states;
   Reference reference;
   RenderControls render;           ///< [render]: frames (render/)
   std::vector<Lineout> lineouts;   ///< [[lineout]]: profiles along segments (render/)

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "fvm/fvm_params.hpp"
+#include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
 #include "scene/scene_overrides.hpp"
@@ -347,6 +348,8 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   scene.time = read_time(ctx);
   scene.output = read_output(ctx, scene.time.end_time);
   scene.probes = read_probes(ctx, scene);
+  SectionReader states = ctx.reader("states");
+  scene.states = read_state_controls(states);
   scene.reference = read_reference(ctx, scene.domain);
   SectionReader render = ctx.reader("render");
   scene.render = read_render_controls(render, ctx.domain_ok ? &scene.domain : nullptr);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fvm/fvm_params.hpp"
+#include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
 #include "scene/scene_parser.hpp"
@@ -91,6 +92,7 @@ std::string resolved_scene_toml(const Scene& scene) {
     if (scene.probes.center) out.reals("center", *scene.probes.center);
     out.integer("every_steps", scene.probes.every_steps);
   });
+  section("states", [&](SectionWriter& out) { write_state_controls(scene.states, out); });
   section("reference", [&](SectionWriter& out) {
     out.string("kind", reference_kind_name(scene.reference.kind));
     out.string("direction", scene.reference.direction);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fvm/fvm_params.hpp"
+#include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
 #include "sph/sph_params.hpp"
@@ -157,8 +158,9 @@ SectionSpec reference_section() {
 
 const std::vector<SectionSpec>& scene_sections() {
   static const std::vector<SectionSpec> sections{
-      scene_section(), domain_section(), gas_section(),    ambient_section(), region_section(),
-      fvm_section(),   sph_section(),    time_section(),   output_section(), probes_section(),  reference_section(), render_section(), lineout_section()};
+      scene_section(),  domain_section(),    gas_section(),    ambient_section(), region_section(),
+      fvm_section(),    sph_section(),       time_section(),   output_section(),  probes_section(),
+      states_section(), reference_section(), render_section(), lineout_section()};
   return sections;
 }
 

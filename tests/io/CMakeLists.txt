@@ -1,0 +1,8 @@
+# HDF5 states, states.xdmf, restart and the state tools (label io).
+blast_add_test(test_io io
+  state_roundtrip_test.cpp
+  state_errors_test.cpp
+  xdmf_test.cpp
+  resume_test.cpp
+  state_params_test.cpp)
+target_link_libraries(test_io PRIVATE blast_io)
