@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   blast::tools::add_run_command(app, exit_code);
+  blast::tools::add_inspect_command(app, exit_code);
   blast::tools::add_scene_help_command(app);
   try {
     app.parse(argc, argv);

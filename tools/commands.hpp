@@ -5,9 +5,12 @@
 
 namespace blast::tools {
 
-/// Adds `blast run SCENE [--set k=v]... [--plan] [--output DIR] [--quiet]`; returns a callback
-/// that runs it and gives the process exit code.
+/// Adds `blast run SCENE [--set k=v]... [--plan] [--output DIR] [--quiet]` (or
+/// `blast run --resume RUN_DIR`); its callback runs it and gives the process exit code.
 void add_run_command(CLI::App& app, int& exit_code);
+
+/// Adds `blast inspect FILE.h5...`: a summary of state files; exit code 1 for a bad file.
+void add_inspect_command(CLI::App& app, int& exit_code);
 
 /// Adds `blast scene-help [--markdown]`.
 void add_scene_help_command(CLI::App& app);

@@ -9,6 +9,8 @@
 #include "io/probe_writer.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
+#include "io/state_observer.hpp"
+#include "resume.hpp"
 #include "run/fvm_simulation.hpp"
 #include "run/progress.hpp"
 #include "run/run_loop.hpp"
@@ -25,6 +27,7 @@ struct RunOptions {
   std::string output_root;
   bool plan_only = false;
   bool quiet = false;
+  std::string resume_dir;  ///< --resume RUN_DIR: continue from its newest state
 };
 
 std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
@@ -54,9 +57,16 @@ std::string describe_outputs(const Scene& scene, const std::filesystem::path& di
 }
 
 int run(const RunOptions& options) {
+  const bool resuming = !options.resume_dir.empty();
+  if (resuming == !options.scene_path.empty()) {
+    std::cerr << "error: give either a scene file or --resume RUN_DIR\n";
+    return 2;
+  }
   Scene scene;
   try {
-    scene = load_scene(options.scene_path, options.overrides);
+    scene =
+        load_scene(resuming ? resume_scene_path(options.resume_dir).string() : options.scene_path,
+                   options.overrides);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -75,16 +85,24 @@ int run(const RunOptions& options) {
     return 0;
   }
   try {
-    const RunDirectory dir = RunDirectory::prepare(scene, options.output_root);
+    const RunDirectory dir = RunDirectory::prepare(
+        scene, resuming ? resume_output_root(options.resume_dir, scene) : options.output_root);
     dir.write_scene(scene);
     auto simulation = make_simulation(scene);
+    std::optional<ResumePoint> resume;
+    if (resuming) resume = resume_run(options.resume_dir, scene, *simulation, std::cerr);
 
     std::vector<std::unique_ptr<Observer>> observers;
     if (scene.probes.enabled) {
-      observers.push_back(std::make_unique<ProbeWriter>(dir.file("probes.csv"), scene));
+      observers.push_back(std::make_unique<ProbeWriter>(dir.file("probes.csv"), scene, resuming));
     }
     if (scene.output.progress && !options.quiet) {
       observers.push_back(std::make_unique<ProgressObserver>(std::cerr));
+    }
+    if (scene.states.enabled) {
+      observers.push_back(std::make_unique<StateObserver>(
+          dir.file("states"), scene,
+          resume ? std::optional<long>(resume->start.step) : std::nullopt));
     }
     std::vector<std::string> names;
     for (const auto& o : observers) names.push_back(o->name());
@@ -94,7 +112,8 @@ int run(const RunOptions& options) {
     clear_stop_request();
     std::signal(SIGINT, [](int) { request_stop(); });
     std::signal(SIGTERM, [](int) { request_stop(); });
-    const RunSummary summary = run_simulation(scene, *simulation, observers);
+    const RunSummary summary =
+        run_simulation(scene, *simulation, observers, resume ? resume->start : RunStart{});
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (summary.outcome.interrupted) {
@@ -123,8 +142,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   auto* command = app.add_subcommand("run", "Simulate a scene");
   command->add_option("scene", options->scene_path, "Scene file (TOML), e.g. scenes/sod-x.toml")
-      ->required()
       ->check(CLI::ExistingFile);
+  command
+      ->add_option("--resume", options->resume_dir,
+                   "Continue the run in RUN_DIR from its newest complete state (instead of a "
+                   "scene file)")
+      ->check(CLI::ExistingDirectory);
   command->add_option("--set", options->overrides,
                       "Override a scene key: section.key=value (TOML value), repeatable");
   command->add_option("--output", options->output_root,

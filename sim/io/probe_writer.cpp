@@ -17,16 +17,21 @@ std::array<double, 2> ProbeWriter::blast_center(const Scene& scene) {
           0.5 * (scene.domain.y_min + scene.domain.y_max)};
 }
 
-ProbeWriter::ProbeWriter(const std::filesystem::path& csv_path, const Scene& scene)
+ProbeWriter::ProbeWriter(const std::filesystem::path& csv_path, const Scene& scene, bool append)
     : path_(csv_path),
-      out_(csv_path, std::ios::trunc),
+      out_(csv_path, append ? std::ios::app : std::ios::trunc),
       center_(blast_center(scene)),
-      every_steps_(std::max<long>(1, static_cast<long>(scene.probes.every_steps))) {
+      every_steps_(std::max<long>(1, static_cast<long>(scene.probes.every_steps))),
+      append_(append) {
   if (!out_) throw std::runtime_error("cannot write " + csv_path.string());
   out_.precision(17);
 }
 
-void ProbeWriter::on_start(const RunView&) {
+void ProbeWriter::on_start(const RunView& view) {
+  if (append_) {
+    last_row_step_ = view.step;  // the row of the restart step is already there
+    return;
+  }
   out_ << "time,step,dt,dt_limit,wall_seconds,mass,momentum_x,momentum_y,energy,peak_density,"
           "peak_density_radius,shock_radius\n";
 }

@@ -13,7 +13,8 @@ namespace blast {
 
 class ProbeWriter final : public Observer {
  public:
-  ProbeWriter(const std::filesystem::path& csv_path, const Scene& scene);
+  /// `append`: a resumed run adds its rows to the existing file (no second header).
+  ProbeWriter(const std::filesystem::path& csv_path, const Scene& scene, bool append = false);
   [[nodiscard]] std::string name() const override { return "probes"; }
   void on_start(const RunView& view) override;
   void on_step(const RunView& view) override;
@@ -30,6 +31,7 @@ class ProbeWriter final : public Observer {
   std::array<double, 2> center_;
   long every_steps_;
   long last_row_step_ = -1;
+  bool append_ = false;
 };
 
 }  // namespace blast
