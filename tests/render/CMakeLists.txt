@@ -1,2 +1,9 @@
-# The renderer: scene keys so far.
-blast_add_test(test_render render render_params_test.cpp)
+# The renderer: colour maps, PNG, text, ticks, splatting, frames through OSMesa (and EGL when
+# built), lineouts, the render observer, scene keys and `blast animate`.
+blast_add_test(test_render render
+  colormap_test.cpp
+  png_test.cpp
+  text_test.cpp
+  ticks_test.cpp
+  render_params_test.cpp)
+target_link_libraries(test_render PRIVATE blast_render)

@@ -1,0 +1,34 @@
+# blast_render: the headless in-situ renderer (frames, lineout plots, animation). It reads the
+# simulation through the observer interface and never changes it.
+#
+# OpenGL comes from OSMesa alone (pkg-config osmesa) and every gl* call goes through entry
+# points loaded from the context: never link libGL (CMake's OpenGL::GL) next to libOSMesa, the
+# calls would reach a dispatcher without a context and every frame would be black. EGL
+# (surfaceless) is a second, optional back end, built when pkg-config finds egl (libegl-dev).
+
+find_package(PkgConfig QUIET)
+blast_require(PKG_CONFIG_FOUND "pkg-config" pkg-config)
+pkg_check_modules(BLAST_OSMESA QUIET IMPORTED_TARGET osmesa)
+blast_require(BLAST_OSMESA_FOUND "OSMesa (off-screen Mesa OpenGL)" libosmesa6-dev)
+find_path(BLAST_GL_CORE_HEADER GL/glcorearb.h)
+blast_require(BLAST_GL_CORE_HEADER "the OpenGL core headers (GL/glcorearb.h)" libgl-dev)
+find_package(PNG QUIET)
+blast_require(PNG_FOUND "libpng" libpng-dev)
+find_package(Freetype QUIET)
+blast_require(FREETYPE_FOUND "FreeType 2" libfreetype-dev)
+pkg_check_modules(BLAST_EGL QUIET IMPORTED_TARGET egl)
+
+add_library(blast_render
+  image.cpp
+  atomic_file.cpp
+  png_io.cpp
+  colormap.cpp
+  colormap_tables.cpp
+  ticks.cpp
+  text/font.cpp
+  text/freetype_font.cpp
+  text/embedded_font.cpp
+  text/text_painter.cpp)
+target_include_directories(blast_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(blast_render PUBLIC blast_sim PRIVATE PNG::PNG Freetype::Freetype)
+target_compile_options(blast_render PRIVATE ${BLAST_OPT_FLAGS})
