@@ -24,11 +24,37 @@ add_library(blast_render
   png_io.cpp
   colormap.cpp
   colormap_tables.cpp
+  colour_scale.cpp
   ticks.cpp
+  view_window.cpp
+  field_values.cpp
+  particle_splat.cpp
+  particle_layer.cpp
+  frame_layout.cpp
+  frame_decorations.cpp
+  frame_renderer.cpp
   text/font.cpp
   text/freetype_font.cpp
   text/embedded_font.cpp
-  text/text_painter.cpp)
+  text/text_painter.cpp
+  gl/gl_api.cpp
+  gl/gl_context.cpp
+  gl/gl_objects.cpp
+  gl/osmesa_context.cpp
+  gl/field_pass.cpp)
 target_include_directories(blast_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(blast_render PUBLIC blast_sim PRIVATE PNG::PNG Freetype::Freetype)
+target_link_libraries(blast_render PUBLIC blast_sim PRIVATE PkgConfig::BLAST_OSMESA PNG::PNG
+                                                           Freetype::Freetype)
 target_compile_options(blast_render PRIVATE ${BLAST_OPT_FLAGS})
+if(BLAST_EGL_FOUND)
+  target_sources(blast_render PRIVATE gl/egl_context.cpp)
+  target_link_libraries(blast_render PRIVATE PkgConfig::BLAST_EGL)
+  message(STATUS "blast: renderer back ends OSMesa and EGL (surfaceless)")
+else()
+  target_sources(blast_render PRIVATE gl/egl_missing.cpp)
+  message(STATUS "blast: renderer back end OSMesa (no EGL: libegl-dev not found)")
+endif()
+
+if(BLAST_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -5,5 +5,7 @@ blast_add_test(test_render render
   png_test.cpp
   text_test.cpp
   ticks_test.cpp
-  render_params_test.cpp)
+  render_params_test.cpp
+  splat_test.cpp
+  frame_test.cpp)
 target_link_libraries(test_render PRIVATE blast_render)

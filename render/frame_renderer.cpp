@@ -1,0 +1,168 @@
+// See frame_renderer.hpp. Steps of a frame:
+//   1. the field on the interior cells (float) and the colour range;
+//   2. the layout (plot area, colour bar) from the view's aspect and the tick labels;
+//   3. the particle layer over the plot area;
+//   4. the GL pass: colour map, cell overlay, particles, read-back;
+//   5. title, colour bar and legend.
+#include "render/frame_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "render/field_values.hpp"
+#include "render/frame_decorations.hpp"
+#include "render/frame_layout.hpp"
+#include "render/region_colours.hpp"
+#include "render/ticks.hpp"
+
+namespace blast::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::vector<LegendEntry> legend_entries(bool particles, bool removed, bool cells) {
+  std::vector<LegendEntry> entries;
+  if (particles) {
+    entries.push_back({"active", k_active_colour});
+    entries.push_back({"boundary", k_boundary_colour});
+    entries.push_back({"injected", k_injected_colour});
+    if (removed) entries.push_back({"removed", k_removed_colour});
+  } else if (cells) {
+    entries.push_back({"active cells", k_active_colour});
+    entries.push_back({"boundary cells", k_boundary_colour});
+  }
+  return entries;
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const RenderControls& controls, GlContextFactory context_factory)
+    : controls_(controls),
+      context_factory_(std::move(context_factory)),
+      colormap_(controls.colormap, controls.colormap_reversed) {}
+
+FrameRenderer::~FrameRenderer() = default;
+
+std::string FrameRenderer::context_description() const {
+  return context_ ? context_->backend() + ": " + context_->description() : std::string();
+}
+
+ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g) {
+  if (controls_.range) return {controls_.scale, (*controls_.range)[0], (*controls_.range)[1]};
+  if (controls_.auto_range == AutoRange::first_frame && first_range_) return *first_range_;
+  // The cells the view shows.
+  const ViewWindow view = frame_view(controls_, g);
+  const int i0 = std::clamp(static_cast<int>(std::floor((view.x_min - g.x_min) / g.dx)), 0, g.nx);
+  const int i1 = std::clamp(static_cast<int>(std::ceil((view.x_max - g.x_min) / g.dx)), 0, g.nx);
+  const int j0 = std::clamp(static_cast<int>(std::floor((view.y_min - g.y_min) / g.dy)), 0, g.ny);
+  const int j1 = std::clamp(static_cast<int>(std::ceil((view.y_max - g.y_min) / g.dy)), 0, g.ny);
+  std::optional<ColourScaleMap> range;
+  if (i0 == 0 && j0 == 0 && i1 == g.nx && j1 == g.ny) {
+    range = range_of(cells_, controls_.scale);
+  } else {
+    std::vector<float> shown;
+    shown.reserve(static_cast<std::size_t>(std::max(0, i1 - i0)) * std::max(0, j1 - j0));
+    for (int j = j0; j < j1; ++j) {
+      const float* row = cells_.data() + static_cast<std::size_t>(j) * g.nx;
+      shown.insert(shown.end(), row + i0, row + i1);
+    }
+    range = range_of(shown, controls_.scale);
+  }
+  if (!range) {
+    range = ColourScaleMap{controls_.scale, controls_.scale == ColourScale::log ? 0.1 : 0.0, 1.0};
+  }
+  if (controls_.auto_range == AutoRange::first_frame) first_range_ = range;
+  return *range;
+}
+
+const Frame& FrameRenderer::render(const FrameRequest& request) {
+  const GridGeometry& g = *request.grid.geometry;
+  Frame& frame = frame_;
+  frame.timings = {};
+  const RenderControls& c = controls_;
+
+  // 1.
+  auto start = Clock::now();
+  grid_field_values(request.grid, request.gas, c.field, cells_);
+  frame.scale = colour_range(g);
+  frame.timings.field = seconds_since(start);
+
+  // 2.
+  const bool decorated = c.title || c.colour_bar;
+  if (decorated && !font_) font_ = open_font(frame_font_size(c.width, c.height));
+  const std::vector<Tick> ticks =
+      c.colour_bar ? colour_bar_ticks(frame.scale) : std::vector<Tick>{};
+  FrameLayoutRequest layout_request{
+      c.width, c.height, frame_view(c, g), c.title, c.colour_bar, font_ ? &*font_ : nullptr, {}};
+  for (const Tick& t : ticks) layout_request.tick_labels.push_back(t.label);
+  const FrameLayout layout = frame_layout(layout_request);
+  const PixelMapping mapping{layout_request.view, layout.plot.width, layout.plot.height};
+
+  // 3.
+  start = Clock::now();
+  const bool with_particles =
+      request.particles && request.particles->count > 0 && c.particles != ParticleColouring::none;
+  const RemovedParticles no_removed;
+  const RemovedParticles& removed = request.removed ? *request.removed : no_removed;
+  const std::vector<std::uint8_t>* particles = nullptr;
+  if (with_particles || (!removed.x.empty() && c.particles == ParticleColouring::region)) {
+    const ParticleView empty;
+    ParticleStyle style{c.particles, c.particle_mode, c.point_size, c.particle_opacity,
+                        c.field,     &colormap_,      frame.scale};
+    particles =
+        &particles_.draw(mapping, with_particles ? *request.particles : empty, style, removed);
+  }
+  frame.timings.particles = seconds_since(start);
+
+  // 4.
+  start = Clock::now();
+  if (!context_) {
+    context_ = context_factory_(c.backend);
+    if (!context_) throw std::runtime_error("no OpenGL context");
+    pass_ = std::make_unique<FieldPass>(*context_);
+  }
+  FieldPassInput in;
+  in.image_width = c.width;
+  in.image_height = c.height;
+  in.plot = layout.plot;
+  in.cells = cells_.data();
+  in.nx = g.nx;
+  in.ny = g.ny;
+  in.cell_scale_x = mapping.pixel_width() / g.dx;
+  in.cell_scale_y = mapping.pixel_height() / g.dy;
+  in.cell_offset_x = (mapping.view.x_min - g.x_min) / g.dx;
+  in.cell_offset_y = (mapping.view.y_min - g.y_min) / g.dy;
+  const bool overlay = c.cell_overlay && request.grid.region && !request.grid.region->empty();
+  in.regions = overlay ? request.grid.region->data() : nullptr;
+  in.colormap = &colormap_;
+  in.scale = frame.scale;
+  in.particles = particles ? particles->data() : nullptr;
+  in.background = k_frame_background;
+  pass_->draw(in, frame.image);
+  frame.timings.gl = seconds_since(start);
+
+  // 5.
+  start = Clock::now();
+  frame.title = request.scene.name + "   " + field_label(c.field) +
+                "   t = " + format_number(request.time) + "   step " + std::to_string(request.step);
+  if (c.title) draw_title(frame.image, layout, *font_, frame.title);
+  if (c.colour_bar) {
+    const std::string label =
+        field_label(c.field) + (c.scale == ColourScale::log ? " (log scale)" : "");
+    draw_colour_bar(frame.image, layout, *font_, colormap_, frame.scale, ticks, label);
+  }
+  if (decorated) {
+    const bool region_particles = with_particles && c.particles == ParticleColouring::region;
+    draw_legend(frame.image, layout.plot, *font_,
+                legend_entries(region_particles, !removed.x.empty(), overlay));
+  }
+  frame.timings.decorations = seconds_since(start);
+  return frame;
+}
+
+}  // namespace blast::render

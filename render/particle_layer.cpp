@@ -1,0 +1,163 @@
+// See particle_layer.hpp. In splat mode the layer's coverage is the Shepard sum
+// S = sum_k V_k W_k (V = m / rho), which is 1 inside a well-sampled particle region and falls
+// to 0 across its edge: alpha = opacity * min(1, 2 S) shows the SPH region's extent honestly.
+#include "render/particle_layer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "render/field_values.hpp"
+#include "render/particle_splat.hpp"
+#include "render/region_colours.hpp"
+
+namespace blast::render {
+namespace {
+
+constexpr Rgba k_region_colour[3] = {k_active_colour, k_boundary_colour, k_injected_colour};
+
+int region_channel(std::int8_t region) {
+  switch (static_cast<ParticleRegion>(region)) {
+    case ParticleRegion::boundary:
+      return 1;
+    case ParticleRegion::injected:
+      return 2;
+    case ParticleRegion::active:
+      break;
+  }
+  return 0;
+}
+
+/// A byte from a value in [0, 255.5): round half up without a library call (the compositing
+/// runs a million times a frame).
+std::uint8_t to_byte(double v) {
+  return static_cast<std::uint8_t>(v + 0.5);
+}
+
+/// Premultiplied RGBA of colour c at opacity alpha.
+std::array<std::uint8_t, 4> premultiplied(Rgba c, double alpha) {
+  return {to_byte(c.r * alpha), to_byte(c.g * alpha), to_byte(c.b * alpha), to_byte(255.0 * alpha)};
+}
+
+void put(std::vector<std::uint8_t>& layer, int width, int height, int i, int j,
+         const std::array<std::uint8_t, 4>& value) {
+  if (i < 0 || j < 0 || i >= width || j >= height) return;
+  std::memcpy(&layer[(static_cast<std::size_t>(j) * width + i) * 4], value.data(), 4);
+}
+
+Rgba particle_colour(const ParticleView& p, std::size_t k, const ParticleStyle& style) {
+  if (style.colouring == ParticleColouring::region) {
+    return k_region_colour[region_channel(p.region ? p.region[k] : 2)];
+  }
+  return style.colormap->at(style.scale.position(particle_value(style.field, p, k)));
+}
+
+/// A small cross at each removed particle.
+void draw_removed(const PixelMapping& map, const RemovedParticles& removed, int size,
+                  std::vector<std::uint8_t>& layer) {
+  const int arm = std::max(2, size);
+  const auto marker = premultiplied(k_removed_colour, 1.0);
+  for (std::size_t k = 0; k < removed.x.size(); ++k) {
+    const int i = static_cast<int>(std::floor(map.column(removed.x[k])));
+    const int j = static_cast<int>(std::floor(map.row(removed.y[k])));
+    for (int d = -arm; d <= arm; ++d) {
+      put(layer, map.width, map.height, i + d, j + d, marker);
+      put(layer, map.width, map.height, i + d, j - d, marker);
+    }
+  }
+}
+
+}  // namespace
+
+void ParticleLayer::draw_points(const PixelMapping& map, const ParticleView& p,
+                                const ParticleStyle& style) {
+  std::vector<std::uint8_t>& layer = rgba_;
+  const int below = (style.point_size - 1) / 2, above = style.point_size / 2;
+  for (std::size_t k = 0; k < p.count; ++k) {
+    const int i = static_cast<int>(std::floor(map.column(p.position_x[k])));
+    const int j = static_cast<int>(std::floor(map.row(p.position_y[k])));
+    if (i + above < 0 || j + above < 0 || i - below >= map.width || j - below >= map.height) {
+      continue;
+    }
+    const auto value = premultiplied(particle_colour(p, k, style), style.opacity);
+    for (int dj = -below; dj <= above; ++dj) {
+      for (int di = -below; di <= above; ++di)
+        put(layer, map.width, map.height, i + di, j + dj, value);
+    }
+  }
+}
+
+void ParticleLayer::draw_splats(const PixelMapping& map, const ParticleView& p,
+                                const ParticleStyle& style) {
+  std::vector<std::uint8_t>& layer = rgba_;
+  const bool by_region = style.colouring == ParticleColouring::region;
+  const int channels = by_region ? 3 : 2;
+  std::vector<float>& amounts = amounts_;
+  amounts.assign(p.count * static_cast<std::size_t>(channels), 0.0f);
+  const auto n = static_cast<std::ptrdiff_t>(p.count);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const double volume = p.mass[k] / p.density[k];
+    float* a = &amounts[static_cast<std::size_t>(k) * channels];
+    if (by_region) {
+      a[region_channel(p.region ? p.region[k] : 2)] = static_cast<float>(volume);
+    } else {
+      a[0] = static_cast<float>(volume);
+      a[1] = static_cast<float>(volume * particle_value(style.field, p, k));
+    }
+  }
+  const SplatLayers& splat = splatter_.splat(
+      map, {p.count, p.position_x, p.position_y, p.smoothing_length, channels, amounts});
+  const std::size_t plane = static_cast<std::size_t>(map.width) * map.height;
+  const float* first = splat.values.data();
+  const auto pixels = static_cast<std::ptrdiff_t>(plane);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < pixels; ++k) {
+    double coverage = first[k];
+    if (by_region) coverage += first[plane + k] + first[2 * plane + k];
+    if (!(coverage > 0.0)) continue;
+    Rgba c;
+    if (by_region) {
+      double r = 0, g = 0, b = 0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const double w = first[ch * plane + k] / coverage;
+        r += w * k_region_colour[ch].r;
+        g += w * k_region_colour[ch].g;
+        b += w * k_region_colour[ch].b;
+      }
+      c = {to_byte(r), to_byte(g), to_byte(b), 255};
+    } else {
+      c = style.colormap->at(style.scale.position(first[plane + k] / coverage));
+    }
+    const auto value = premultiplied(c, style.opacity * std::min(1.0, 2.0 * coverage));
+    std::memcpy(&layer[static_cast<std::size_t>(k) * 4], value.data(), 4);
+  }
+}
+
+const std::vector<std::uint8_t>& ParticleLayer::draw(const PixelMapping& map,
+                                                     const ParticleView& particles,
+                                                     const ParticleStyle& style,
+                                                     const RemovedParticles& removed) {
+  rgba_.resize(static_cast<std::size_t>(map.width) * map.height * 4);
+  std::fill(rgba_.begin(), rgba_.end(), std::uint8_t{0});
+  if (style.colouring == ParticleColouring::none) return rgba_;
+  if (style.mode == ParticleMode::points) {
+    draw_points(map, particles, style);
+  } else {
+    draw_splats(map, particles, style);
+  }
+  if (style.colouring == ParticleColouring::region) {
+    draw_removed(map, removed, style.point_size, rgba_);
+  }
+  return rgba_;
+}
+
+std::vector<std::uint8_t> particle_layer(const PixelMapping& map, const ParticleView& particles,
+                                         const ParticleStyle& style,
+                                         const RemovedParticles& removed) {
+  ParticleLayer layer;
+  return layer.draw(map, particles, style, removed);
+}
+
+}  // namespace blast::render
