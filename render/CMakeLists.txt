@@ -41,7 +41,11 @@ add_library(blast_render
   gl/gl_context.cpp
   gl/gl_objects.cpp
   gl/osmesa_context.cpp
-  gl/field_pass.cpp)
+  gl/field_pass.cpp
+  lineout/lineout_sampler.cpp
+  lineout/plot_canvas.cpp
+  lineout/line_plot.cpp
+  lineout/lineout_writer.cpp)
 target_include_directories(blast_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blast_render PUBLIC blast_sim PRIVATE PkgConfig::BLAST_OSMESA PNG::PNG
                                                            Freetype::Freetype)

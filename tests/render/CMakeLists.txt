@@ -7,5 +7,6 @@ blast_add_test(test_render render
   ticks_test.cpp
   render_params_test.cpp
   splat_test.cpp
-  frame_test.cpp)
+  frame_test.cpp
+  lineout_test.cpp)
 target_link_libraries(test_render PRIVATE blast_render)
