@@ -30,9 +30,12 @@ add_library(blast_render
   field_values.cpp
   particle_splat.cpp
   particle_layer.cpp
+  removed_particles.cpp
   frame_layout.cpp
   frame_decorations.cpp
   frame_renderer.cpp
+  render_observer.cpp
+  animate.cpp
   text/font.cpp
   text/freetype_font.cpp
   text/embedded_font.cpp

@@ -10,6 +10,7 @@
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
 #include "io/state_observer.hpp"
+#include "render_observer_factory.hpp"
 #include "resume.hpp"
 #include "run/fvm_simulation.hpp"
 #include "run/progress.hpp"
@@ -103,6 +104,9 @@ int run(const RunOptions& options) {
       observers.push_back(std::make_unique<StateObserver>(
           dir.file("states"), scene,
           resume ? std::optional<long>(resume->start.step) : std::nullopt));
+    }
+    if (auto render = make_render_observer(scene, dir.path())) {
+      observers.push_back(std::move(render));
     }
     std::vector<std::string> names;
     for (const auto& o : observers) names.push_back(o->name());

@@ -5,8 +5,10 @@ blast_add_test(test_render render
   png_test.cpp
   text_test.cpp
   ticks_test.cpp
-  render_params_test.cpp
   splat_test.cpp
   frame_test.cpp
-  lineout_test.cpp)
+  lineout_test.cpp
+  render_observer_test.cpp
+  render_params_test.cpp
+  animate_test.cpp)
 target_link_libraries(test_render PRIVATE blast_render)
