@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "hybrid/hybrid_simulation.hpp"
 #include "io/probe_writer.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
@@ -37,6 +38,8 @@ std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
       return std::make_unique<FvmSimulation>(scene);
     case Method::sph:
       return std::make_unique<SphSimulation>(scene);
+    case Method::hybrid:
+      return std::make_unique<HybridSimulation>(scene);
   }
   throw std::logic_error("unknown method");
 }

@@ -1,2 +1,2 @@
 target_sources(blast_sim PRIVATE flagging.cpp coupling_regions.cpp grid_transfer.cpp
-                                 injection_map.cpp)
+                                 injection_map.cpp hybrid_params.cpp hybrid_simulation.cpp)

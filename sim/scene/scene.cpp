@@ -54,6 +54,8 @@ std::string_view method_name(Method method) {
       return "fvm";
     case Method::sph:
       return "sph";
+    case Method::hybrid:
+      return "hybrid";
   }
   return "fvm";
 }

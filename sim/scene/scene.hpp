@@ -12,6 +12,7 @@
 
 #include "riemann/riemann_types.hpp"
 #include "scene/render_controls.hpp"
+#include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
 
 namespace blast {
@@ -78,7 +79,7 @@ struct FvmParams {
   friend bool operator==(const FvmParams&, const FvmParams&) = default;
 };
 
-enum class Method { fvm, sph };
+enum class Method { fvm, sph, hybrid };
 
 struct TimeControls {
   double end_time = 0.0;
@@ -136,7 +137,8 @@ struct Scene {
   GasState ambient;
   std::vector<Region> regions;
   FvmParams fvm;
-  SphParams sph;  ///< [sph]: the particle solver (method = "sph")
+  SphParams sph;  ///< [sph]: the particle solver (method = "sph", and the hybrid's particles)
+  HybridParams hybrid;  ///< [hybrid]: the coupling (method = "hybrid")
   TimeControls time;
   OutputControls output;
   ProbeControls probes;

@@ -18,6 +18,7 @@
 #include "scene/render_params.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/section_io.hpp"
+#include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
 
 namespace blast {
@@ -87,7 +88,10 @@ void read_scene_section(Context& ctx, Scene& scene) {
                    " must use only the characters A-Z a-z 0-9 . _ - (it names the run folder)");
   }
   scene.description = in.string("description");
-  scene.method = in.string("method") == "sph" ? Method::sph : Method::fvm;
+  const std::string method = in.string("method");
+  scene.method = method == "sph"      ? Method::sph
+                 : method == "hybrid" ? Method::hybrid
+                                      : Method::fvm;
 }
 
 BoundaryKind boundary_kind(const std::string& name) {
@@ -345,6 +349,8 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   }
   SectionReader sph = ctx.reader("sph");
   scene.sph = read_sph_params(sph);
+  SectionReader hybrid = ctx.reader("hybrid");
+  scene.hybrid = read_hybrid_params(hybrid);
   scene.time = read_time(ctx);
   scene.output = read_output(ctx, scene.time.end_time);
   scene.probes = read_probes(ctx, scene);

@@ -9,6 +9,7 @@
 #include "scene/render_params.hpp"
 #include "scene/scene_parser.hpp"
 #include "scene/section_io.hpp"
+#include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
 
 namespace blast {
@@ -76,6 +77,7 @@ std::string resolved_scene_toml(const Scene& scene) {
   if (scene.regions.empty()) text += "\n# no [[region]]: the ambient gas fills the domain\n";
   section("fvm", [&](SectionWriter& out) { write_fvm_params(scene.fvm, out); });
   section("sph", [&](SectionWriter& out) { write_sph_params(scene.sph, out); });
+  section("hybrid", [&](SectionWriter& out) { write_hybrid_params(scene.hybrid, out); });
   section("time", [&](SectionWriter& out) {
     out.real("end", scene.time.end_time);
     out.integer("max_steps", scene.time.max_steps);

@@ -9,6 +9,7 @@
 #include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
+#include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
 
 namespace blast {
@@ -29,7 +30,7 @@ SectionSpec scene_section() {
           {string_param("name", k_required, "run folder name: <output.directory>/<name>/", {},
                         rule_only("only A-Z a-z 0-9 . _ -")),
            string_param("description", "\"\"", "one line describing the scene"),
-           string_param("method", "\"fvm\"", "numerical method", {"fvm", "sph"})},
+           string_param("method", "\"fvm\"", "numerical method", {"fvm", "sph", "hybrid"})},
           {}};
 }
 
@@ -159,7 +160,7 @@ SectionSpec reference_section() {
 const std::vector<SectionSpec>& scene_sections() {
   static const std::vector<SectionSpec> sections{
       scene_section(),  domain_section(),    gas_section(),    ambient_section(), region_section(),
-      fvm_section(),    sph_section(),       time_section(),   output_section(),  probes_section(),
+      fvm_section(),    sph_section(), hybrid_section(),       time_section(),   output_section(),  probes_section(),
       states_section(), reference_section(), render_section(), lineout_section()};
   return sections;
 }

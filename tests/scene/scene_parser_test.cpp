@@ -253,7 +253,7 @@ TEST_CASE("the section registry is consistent", "[scene][help]") {
   std::vector<std::string> names;
   for (const auto& s : sections) names.push_back(s.name);
   CHECK(names == std::vector<std::string>{"scene", "domain", "gas", "ambient", "region", "fvm",
-                                          "sph", "time", "output", "probes", "states", "reference",
+                                          "sph", "hybrid", "time", "output", "probes", "states", "reference",
                                           "render", "lineout"});
   CHECK(find_section("fvm") != nullptr);
   CHECK(find_section("fvm")->find("cfl")->default_text == "0.8");

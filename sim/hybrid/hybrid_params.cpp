@@ -1,0 +1,71 @@
+// The [hybrid] section: the single source of its keys, defaults (equal to HybridParams'
+// initialisers) and docs.
+#include "hybrid/hybrid_params.hpp"
+
+#include "scene/section_io.hpp"
+
+namespace blast {
+
+const SectionSpec& hybrid_section() {
+  static const SectionSpec spec{
+      "hybrid",
+      "Hybrid FVM-SPH coupling (Myers et al. 2024, sec. 4), used when [scene] method = "
+      "\"hybrid\": the FVM runs on [domain] cell_size, particles of spacing cell_size / beta "
+      "live only around steep gradients.",
+      false,
+      {integer_param("beta", "4", "-", "FVM cell size / particle spacing (paper: 4)",
+                     in_range({1.0, true}, {64.0, true})),
+       string_param("threshold_mode", "\"normalised\"",
+                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref from the ambient gas); "
+                    "absolute: |grad q| (the paper's code)",
+                    {"normalised", "absolute"}),
+       real_param("density_threshold", "0.5", "-", "flag where the density gradient exceeds this"),
+       real_param("velocity_threshold", "0.5", "-",
+                  "flag where a velocity gradient exceeds this (normalised by the ambient sound "
+                  "speed)"),
+       real_param("pressure_threshold", "0.5", "-",
+                  "flag where the pressure gradient exceeds this"),
+       integer_param("active_width", "2", "cells", "active SPH cells around the flagged cells",
+                     at_least(0.0)),
+       integer_param("boundary_width", "2", "cells",
+                     "frozen boundary-particle cells around the active ones", at_least(1.0)),
+       string_param("deposit", "\"conservative\"",
+                    "particles -> cells: conservative (mass, momentum, energy; matched to the "
+                    "FVM budget) or primitive-average (the paper's Eq. 24)",
+                    {"conservative", "primitive-average"})},
+      {}};
+  return spec;
+}
+
+std::string_view hybrid_deposit_name(HybridDeposit deposit) {
+  return deposit == HybridDeposit::conservative ? "conservative" : "primitive-average";
+}
+
+HybridParams read_hybrid_params(SectionReader& in) {
+  HybridParams p;
+  p.beta = in.small_integer("beta");
+  p.threshold_mode = in.string("threshold_mode") == "absolute" ? HybridThresholdMode::absolute
+                                                               : HybridThresholdMode::normalised;
+  p.density_threshold = in.real("density_threshold");
+  p.velocity_threshold = in.real("velocity_threshold");
+  p.pressure_threshold = in.real("pressure_threshold");
+  p.active_width = in.small_integer("active_width");
+  p.boundary_width = in.small_integer("boundary_width");
+  p.deposit = in.string("deposit") == "primitive-average" ? HybridDeposit::primitive_average
+                                                          : HybridDeposit::conservative;
+  return p;
+}
+
+void write_hybrid_params(const HybridParams& p, SectionWriter& out) {
+  out.integer("beta", p.beta);
+  out.string("threshold_mode",
+             p.threshold_mode == HybridThresholdMode::absolute ? "absolute" : "normalised");
+  out.real("density_threshold", p.density_threshold);
+  out.real("velocity_threshold", p.velocity_threshold);
+  out.real("pressure_threshold", p.pressure_threshold);
+  out.integer("active_width", p.active_width);
+  out.integer("boundary_width", p.boundary_width);
+  out.string("deposit", hybrid_deposit_name(p.deposit));
+}
+
+}  // namespace blast

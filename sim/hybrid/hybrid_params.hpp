@@ -1,0 +1,47 @@
+// The [hybrid] scene section, owned by the coupling: the parameters of the hybrid FVM-SPH
+// method (Myers et al. 2024, sec. 4), its parameter list (keys, defaults, docs), reader and
+// writer. Registered in scene_sections() by the scene module.
+//
+// Included by scene/scene.hpp (Scene::hybrid): must not include scene.hpp.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "scene/param_spec.hpp"
+
+namespace blast {
+
+/// How active particles give their values back to the cells (step 7).
+enum class HybridDeposit {
+  /// The paper's Eq. 24: the tent-weighted mean of the particles' primitive values.
+  primitive_average,
+  /// Mass, momentum and total energy deposited with the same weights, then matched to the
+  /// FVM's budget of the active region so that the coupling conserves to round-off.
+  conservative,
+};
+
+enum class HybridThresholdMode { normalised, absolute };
+
+struct HybridParams {
+  int beta = 4;  ///< FVM cell size / particle spacing
+  HybridThresholdMode threshold_mode = HybridThresholdMode::normalised;
+  /// Thresholds on density, velocity (both components) and pressure gradients; <= 0 is off.
+  double density_threshold = 0.5;
+  double velocity_threshold = 0.5;
+  double pressure_threshold = 0.5;
+  int active_width = 2;    ///< cells of active SPH around the flagged ones
+  int boundary_width = 2;  ///< cells of frozen boundary particles around the active ones
+  HybridDeposit deposit = HybridDeposit::conservative;
+  friend bool operator==(const HybridParams&, const HybridParams&) = default;
+};
+
+class SectionReader;
+class SectionWriter;
+
+const SectionSpec& hybrid_section();
+HybridParams read_hybrid_params(SectionReader& in);
+void write_hybrid_params(const HybridParams& params, SectionWriter& out);
+std::string_view hybrid_deposit_name(HybridDeposit deposit);
+
+}  // namespace blast

@@ -1,0 +1,82 @@
+// The hybrid FVM-SPH method (Myers et al. 2024, sec. 4, Figs. 1-4): a coarse FVM grid carries
+// the gas; Godunov SPH particles live only where gradients are steep, and the two exchange
+// values every FVM step. One step of length dt_F (numbers as in the paper's Fig. 1):
+//   1. the FVM advances dt_F over the whole grid;
+//   2. cells whose gradients exceed the thresholds are flagged (flagging.hpp);
+//   3. flagged cells grown by active_width are SPH-active, the next boundary_width cells SPH
+//      boundary (coupling_regions.hpp);
+//   4. cells that just became SPH and hold no particle get beta x beta particles on the lattice
+//      (injection_map.hpp); particles in cells that left the SPH region are removed;
+//   5. boundary particles take the FVM state by bilinear interpolation (Eq. 23) and are frozen;
+//   6. SPH sub-cycles with its own CFL step until it reaches the FVM time (last step clipped);
+//   7. the particles give their state back to the SPH-active cells (Eq. 24, or conservatively);
+//   8. the cells' conserved variables are the new state; ghost cells are refilled next step.
+// The FVM grid is the state of record: totals() are the grid's.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "fvm/ctu_solver.hpp"
+#include "hybrid/flagging.hpp"
+#include "run/simulation.hpp"
+#include "scene/scene.hpp"
+#include "sph/gsph_solver.hpp"
+
+namespace blast {
+
+struct HybridCounters {
+  long injected = 0;   ///< particles injected in all
+  long removed = 0;    ///< particles removed in all
+  long sub_steps = 0;  ///< SPH steps in all
+  long fvm_steps = 0;
+  std::size_t peak_particles = 0;
+  /// Conservative deposit: the largest relative change of the active region's mass and
+  /// energy needed to match the FVM budget (how far SPH and FVM disagree about it).
+  double largest_mass_correction = 0.0;
+  double largest_energy_correction = 0.0;
+};
+
+class HybridSimulation final : public Simulation {
+ public:
+  explicit HybridSimulation(const Scene& scene);
+  ~HybridSimulation() override;
+
+  [[nodiscard]] std::string method_name() const override { return "hybrid"; }
+  [[nodiscard]] const IdealGas& gas() const override { return fvm_.gas(); }
+  /// The FVM's CFL step (the coarse grid sets the pace; SPH sub-cycles inside it).
+  [[nodiscard]] double stable_time_step() override;
+  void advance(double dt) override;
+  [[nodiscard]] std::optional<std::string> health_problem() const override;
+  [[nodiscard]] Totals totals() const override;
+  [[nodiscard]] std::optional<GridView> grid() const override;
+  [[nodiscard]] std::optional<ParticleView> particles() const override;
+  [[nodiscard]] std::vector<PlanItem> plan() const override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+
+  [[nodiscard]] const CtuSolver& fvm() const { return fvm_; }
+  [[nodiscard]] const std::vector<std::int8_t>& cell_regions() const { return region_; }
+  [[nodiscard]] std::size_t particle_count() const;
+  [[nodiscard]] const sph::ParticleArrays* particle_arrays() const;
+  [[nodiscard]] const HybridCounters& hybrid_counters() const { return counters_; }
+  [[nodiscard]] double particle_spacing() const { return spacing_; }
+
+ private:
+  [[nodiscard]] std::vector<std::int8_t> current_regions() const;
+  void update_particles(const std::vector<std::int8_t>& new_region);
+  void sub_cycle(double dt);
+  void deposit(const std::vector<std::int8_t>& region);
+
+  Scene scene_;
+  CtuSolver fvm_;
+  HybridParams params_;
+  hybrid::FlagCriteria criteria_;
+  double spacing_;
+  std::vector<std::int8_t> region_;       ///< CellRegion per interior cell, [ny][nx]
+  std::unique_ptr<sph::GsphSolver> sph_;  ///< absent until the first particle exists
+  std::int64_t next_id_ = 0;
+  HybridCounters counters_;
+  std::string sub_cycle_problem_;
+};
+
+}  // namespace blast
