@@ -4,8 +4,10 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 #include "io/hdf5_handles.hpp"
 #include "io/hdf5_io.hpp"
@@ -46,16 +48,19 @@ void write_grid(hid_t file, const StateRecord& r, const StateWriteOptions& optio
 
   const hdf5::DatasetOptions data{options.gzip_level, options.checksum};
   const Shape shape{static_cast<hsize_t>(g.ny), static_cast<hsize_t>(g.nx)};
-  // The interior of the ghosted arrays, selected in place.
-  const hdf5::MemorySelection interior{
-      {static_cast<hsize_t>(g.rows()), static_cast<hsize_t>(g.stride())},
-      {static_cast<hsize_t>(g.ghost_cells), static_cast<hsize_t>(g.ghost_cells)}};
+  const std::size_t cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  // The interior rows gathered into one contiguous buffer: HDF5 is several times slower when it
+  // gathers a strided memory selection into chunks itself.
+  std::vector<double> interior(cells);
   const CellField* conserved[] = {&u.density, &u.momentum_x, &u.momentum_y, &u.energy};
   for (int k = 0; k < 4; ++k) {
-    hdf5::write_dataset(group.get(), k_conserved_grid_fields[k], shape, conserved[k]->data(), data,
-                        &interior);
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < g.ny; ++j) {
+      std::copy_n(conserved[k]->data() + g.index(0, j), g.nx,
+                  interior.data() + static_cast<std::size_t>(j) * g.nx);
+    }
+    hdf5::write_dataset(group.get(), k_conserved_grid_fields[k], shape, interior.data(), data);
   }
-  const std::size_t cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
   if (r.grid->region && r.grid->region->size() == cells) {
     hdf5::write_dataset(group.get(), "region", shape, r.grid->region->data(), data);
   } else {

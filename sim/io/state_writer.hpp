@@ -1,5 +1,5 @@
-// Writes one state file (layout in state_file.hpp) from the live views of a run: the grid's
-// interior is selected from the ghosted arrays in place, with no copy. The file is written under
+// Writes one state file (layout in state_file.hpp) from the live views of a run (the grid's
+// interior cells only, gathered row by row from the ghosted arrays). The file is written under
 // a temporary name and renamed, so a run killed at any moment leaves only complete states.
 #pragma once
 
