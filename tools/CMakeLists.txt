@@ -1,5 +1,5 @@
 # The `blast` command: a thin front over the libraries, one subcommand per file.
-add_executable(blast blast.cpp run_command.cpp inspect_command.cpp resume.cpp
+add_executable(blast blast.cpp run_command.cpp inspect_command.cpp resume.cpp replay_command.cpp
                animate_command.cpp render_observer_factory.cpp)
 target_link_libraries(blast PRIVATE blast_io blast_sim blast_render CLI11::CLI11)
 target_compile_options(blast PRIVATE ${BLAST_OPT_FLAGS})

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   blast::tools::add_run_command(app, exit_code);
   blast::tools::add_inspect_command(app, exit_code);
+  blast::tools::add_replay_command(app, exit_code);
   blast::tools::add_animate_command(app, exit_code);
   blast::tools::add_scene_help_command(app);
   try {

@@ -12,6 +12,10 @@ void add_run_command(CLI::App& app, int& exit_code);
 /// Adds `blast inspect FILE.h5...`: a summary of state files; exit code 1 for a bad file.
 void add_inspect_command(CLI::App& app, int& exit_code);
 
+/// Adds `blast replay RUN_DIR [--field F] [--colormap C] [--range a:b] [--window x0:x1,y0:y1]
+/// [--steps a:b] [--lineout x0,y0:x1,y1]... [--output DIR]`: frames and lineouts from states.
+void add_replay_command(CLI::App& app, int& exit_code);
+
 /// Adds `blast animate RUN_DIR [--field F] [--fps N] [--output FILE]` (ffmpeg; exit code 4
 /// when ffmpeg is missing).
 void add_animate_command(CLI::App& app, int& exit_code);
