@@ -18,7 +18,8 @@ std::string riemann_name(RiemannSolverKind kind) {
 }  // namespace
 
 FvmSimulation::FvmSimulation(const Scene& scene)
-    : solver_(make_geometry(scene), scene.domain.boundary, IdealGas{scene.gamma}, scene.fvm) {
+    : solver_(make_geometry(scene), scene.domain.boundary, IdealGas{scene.gamma}, scene.fvm),
+      boundaries_(scene.domain.boundary) {
   set_initial_conditions(scene, solver_.geometry(), solver_.conserved());
   solver_.update_primitives();
 }
@@ -28,7 +29,10 @@ double FvmSimulation::stable_time_step() {
   return solver_.cfl_time_step();
 }
 
-void FvmSimulation::advance(double dt) { solver_.advance(dt); }
+void FvmSimulation::advance(double dt) {
+  solver_.advance(dt);
+  fill_ghost_cells(solver_.geometry(), boundaries_, solver_.conserved());
+}
 
 std::optional<std::string> FvmSimulation::health_problem() const {
   const auto bad = find_bad_cell(solver_.geometry(), solver_.conserved(), solver_.gas());

@@ -17,6 +17,8 @@ class FvmSimulation final : public Simulation {
   [[nodiscard]] std::string method_name() const override { return "fvm"; }
   [[nodiscard]] const IdealGas& gas() const override { return solver_.gas(); }
   [[nodiscard]] double stable_time_step() override;
+  /// Advances and refills the ghost cells from the new interior, so that observers (frames,
+  /// states) see the state the next step starts from, and a replay sees the same.
   void advance(double dt) override;
   [[nodiscard]] std::optional<std::string> health_problem() const override;
   [[nodiscard]] Totals totals() const override;
@@ -32,6 +34,7 @@ class FvmSimulation final : public Simulation {
 
  private:
   CtuSolver solver_;
+  BoundarySet boundaries_;  ///< to refill the ghost cells after a step (see advance)
 };
 
 /// Grid totals of the interior cells, times the cell area.

@@ -100,3 +100,25 @@ end = [1.0, 0.55]
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Catch::Contains("no states in"));
 }
+
+TEST_CASE("replayed schlieren frames match the run's where waves leave the domain",
+          "[io][render]") {
+  // |grad rho| at the edge cells reads the ghost cells: the run must show its observers ghosts
+  // filled from the current interior, as a replay fills them. Liska-Wendroff 3 sends its shocks
+  // through the outflow boundaries.
+  const fs::path dir = fresh_directory("replay-walls");
+  Result r = run_blast("run '" BLAST_SOURCE_DIR "/scenes/riemann2d-3.toml' --quiet --output " +
+                       dir.string() +
+                       " --set domain.cell_size=0.02 --set states.enabled=true"
+                       " --set render.frames=true --set render.field=schlieren"
+                       " --set render.width=200 --set render.height=200");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const fs::path run = dir / "riemann2d-3";
+  const auto frames = files_below(run / "frames");
+  REQUIRE(frames.size() >= 2);
+  fs::remove_all(run / "frames");
+  r = run_blast("replay " + run.string());
+  REQUIRE(r.exit_code == 0);
+  CHECK(files_below(run / "frames") == frames);
+}
