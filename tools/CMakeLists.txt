@@ -3,3 +3,7 @@ add_executable(blast blast.cpp run_command.cpp inspect_command.cpp resume.cpp re
                animate_command.cpp render_observer_factory.cpp)
 target_link_libraries(blast PRIVATE blast_io blast_sim blast_render CLI11::CLI11)
 target_compile_options(blast PRIVATE ${BLAST_OPT_FLAGS})
+
+if(BLAST_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
