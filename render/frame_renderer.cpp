@@ -52,7 +52,7 @@ std::string FrameRenderer::context_description() const {
   return context_ ? context_->backend() + ": " + context_->description() : std::string();
 }
 
-ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g) {
+ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g, double time) {
   if (controls_.range) return {controls_.scale, (*controls_.range)[0], (*controls_.range)[1]};
   if (controls_.auto_range == AutoRange::first_frame && first_range_) return *first_range_;
   // The cells the view shows.
@@ -76,7 +76,9 @@ ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g) {
   if (!range) {
     range = ColourScaleMap{controls_.scale, controls_.scale == ColourScale::log ? 0.1 : 0.0, 1.0};
   }
-  if (controls_.auto_range == AutoRange::first_frame) first_range_ = range;
+  // A blast's initial state is nearly uniform (a small charge in still air): its range would
+  // saturate every later frame, so the range is kept from the first frame after t = 0.
+  if (controls_.auto_range == AutoRange::first_frame && time > 0.0) first_range_ = range;
   return *range;
 }
 
@@ -89,7 +91,7 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
   // 1.
   auto start = Clock::now();
   grid_field_values(request.grid, request.gas, c.field, cells_);
-  frame.scale = colour_range(g);
+  frame.scale = colour_range(g, request.time);
   frame.timings.field = seconds_since(start);
 
   // 2.

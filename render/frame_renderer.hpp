@@ -1,8 +1,8 @@
 // One frame of the run: the grid field colour-mapped on the GPU (gl/field_pass), the particles
 // splatted or drawn as points on the CPU (particle_layer), then title, colour bar and legend.
 // The GL context is created on the first frame only, through a factory that tests can replace;
-// the colour range is fixed by the scene, or taken from the first frame and kept, or taken from
-// every frame.
+// the colour range is fixed by the scene, or taken from the first frame after t = 0 and kept, or
+// taken from every frame.
 #pragma once
 
 #include <functional>
@@ -65,7 +65,7 @@ class FrameRenderer {
   [[nodiscard]] std::string context_description() const;
 
  private:
-  [[nodiscard]] ColourScaleMap colour_range(const GridGeometry& geometry);
+  [[nodiscard]] ColourScaleMap colour_range(const GridGeometry& geometry, double time);
 
   RenderControls controls_;
   GlContextFactory context_factory_;

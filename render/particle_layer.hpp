@@ -19,7 +19,7 @@ struct ParticleStyle {
   ParticleColouring colouring = ParticleColouring::region;
   ParticleMode mode = ParticleMode::splat;
   int point_size = 2;
-  double opacity = 0.8;
+  double opacity = 0.5;
   RenderField field = RenderField::density;
   const Colormap* colormap = nullptr;  ///< for colouring by field
   ColourScaleMap scale;                ///< for colouring by field

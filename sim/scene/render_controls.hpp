@@ -22,7 +22,8 @@ enum class RenderField {
 };
 
 enum class ColourScale { linear, log };
-/// Without a fixed range: take it from the first frame (no flicker), or from every frame.
+/// Without a fixed range: take it from the first frame after t = 0 and keep it (no flicker), or
+/// from every frame.
 enum class AutoRange { first_frame, every_frame };
 enum class ColormapName { viridis, inferno, magma, coolwarm, grey };
 /// How SPH particles are coloured: by region (active, boundary, injected, removed) or by the
@@ -46,7 +47,7 @@ struct RenderControls {
   ParticleColouring particles = ParticleColouring::region;
   ParticleMode particle_mode = ParticleMode::splat;
   int point_size = 2;             ///< pixels, points mode
-  double particle_opacity = 0.8;  ///< 0 transparent .. 1 opaque
+  double particle_opacity = 0.5;  ///< 0 transparent .. 1 opaque; 0.5 lets the field show
   bool cell_overlay = false;      ///< tint SPH boundary and active cells
   bool colour_bar = true;
   bool title = true;

@@ -134,7 +134,8 @@ const SectionSpec& render_section() {
                         "fixed colour range [low, high]; unset: automatic (auto_range)",
                         rule_only("low < high; low > 0 with scale = \"log\"")),
        string_param("auto_range", "\"first-frame\"",
-                    "without range: from the first frame (fixed, no flicker) or every frame",
+                    "without range: from the first frame after t = 0, then fixed (no flicker), or "
+                    "from every frame",
                     {"first-frame", "every-frame"}),
        string_param("colormap", "\"viridis\"", "colour map; _r reverses it", colormap_choices()),
        integer_param("width", "1024", "pixels", "width of the PNG",
@@ -153,7 +154,7 @@ const SectionSpec& render_section() {
                     {"splat", "points"}),
        integer_param("point_size", "2", "pixels", "particle size in points mode",
                      in_range({1.0, true}, {32.0, true})),
-       real_param("particle_opacity", "0.8", "-", "opacity of the particle layer",
+       real_param("particle_opacity", "0.5", "-", "opacity of the particle layer",
                   in_range({0.0, true}, {1.0, true})),
        boolean_param("cell_overlay", "false", "tint the SPH boundary and active cells"),
        boolean_param("colour_bar", "true", "a colour bar with tick labels"),

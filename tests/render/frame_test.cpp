@@ -93,22 +93,26 @@ TEST_CASE("a log scale and a zoomed view", "[render]") {
   CHECK(beyond.image.at(35, 10) == grey.table()[0]);
 }
 
-TEST_CASE("the automatic range comes from the first frame and stays", "[render]") {
+TEST_CASE("the automatic range comes from the first frame after t = 0 and stays", "[render]") {
   TestGrid grid = counting_grid();
   RenderControls c = plain_frame(80, 40);
   FrameRenderer renderer(c);
   Scene scene;
-  const Frame first = renderer.render({scene, grid.view(), grid.gas, nullptr, nullptr, 0.0, 0});
-  CHECK(first.scale.low == 0.0);
-  CHECK(first.scale.high == 7.0);
+  const Frame initial = renderer.render({scene, grid.view(), grid.gas, nullptr, nullptr, 0.0, 0});
+  CHECK(initial.scale.low == 0.0);
+  CHECK(initial.scale.high == 7.0);  // its own range, not kept: initial states are often flat
   for (auto& v : grid.conserved.density) v *= 2.0;
-  const Frame second = renderer.render({scene, grid.view(), grid.gas, nullptr, nullptr, 1.0, 1});
-  CHECK(second.scale.high == 7.0);  // fixed: animations do not flicker
+  const Frame first = renderer.render({scene, grid.view(), grid.gas, nullptr, nullptr, 0.5, 1});
+  CHECK(first.scale.high == 14.0);
+  for (auto& v : grid.conserved.density) v *= 2.0;
+  const Frame second = renderer.render({scene, grid.view(), grid.gas, nullptr, nullptr, 1.0, 2});
+  CHECK(second.scale.high == 14.0);  // fixed: animations do not flicker
   c.auto_range = AutoRange::every_frame;
   FrameRenderer every(c);
   (void)every.render({scene, grid.view(), grid.gas, nullptr, nullptr, 0.0, 0});
   for (auto& v : grid.conserved.density) v *= 2.0;
-  CHECK(every.render({scene, grid.view(), grid.gas, nullptr, nullptr, 1.0, 1}).scale.high == 28.0);
+  CHECK(every.render({scene, grid.view(), grid.gas, nullptr, nullptr, 1.0, 1}).scale.high ==
+        56.0);  // every frame: the range follows the field
 }
 
 TEST_CASE("a particle lands on the right pixel with its region colour", "[render]") {
