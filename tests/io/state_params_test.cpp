@@ -49,3 +49,13 @@ TEST_CASE("every_outputs thins the states; the first and last are always written
   // Outputs 0.01, 0.02, 0.03, 0.045, 0.06: the 2nd, the 4th and the end, plus the start.
   CHECK(times == std::vector<double>{0.0, 0.02, 0.045, 0.06});
 }
+
+TEST_CASE("wall_interval adds restart states between the outputs", "[io]") {
+  const fs::path dir = fresh_directory("wall-interval");
+  const Scene scene = blast_scene("every_outputs = 100\nwall_interval = 1e-9\n");
+  FvmSimulation simulation(scene);
+  const RunSummary summary = run_with_states(scene, simulation, dir);
+  REQUIRE(summary.outcome.completed);
+  // Every step is past the (tiny) wall interval: one state per step, plus the initial one.
+  CHECK(list_state_files(dir).size() == static_cast<std::size_t>(summary.steps) + 1);
+}
