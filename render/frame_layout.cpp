@@ -44,8 +44,10 @@ FrameLayout frame_layout(const FrameLayoutRequest& r) {
   // Centred across, right below the title: spare height goes to the bottom.
   layout.plot = {margin + (available_width - plot_width) / 2, top, plot_width, plot_height};
   if (r.colour_bar) {
+    // As tall as the plot, but tall enough for its labels when the plot is a thin strip.
+    const int readable = std::min(available_height, 10 * r.font->line_height());
     layout.colour_bar = {layout.plot.x + layout.plot.width + margin, layout.plot.y, bar_width,
-                         layout.plot.height};
+                         std::max(layout.plot.height, readable)};
   }
   return layout;
 }

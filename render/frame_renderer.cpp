@@ -52,7 +52,7 @@ std::string FrameRenderer::context_description() const {
   return context_ ? context_->backend() + ": " + context_->description() : std::string();
 }
 
-ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g, double time) {
+ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g, const FrameRequest& request) {
   if (controls_.range) return {controls_.scale, (*controls_.range)[0], (*controls_.range)[1]};
   if (controls_.auto_range == AutoRange::first_frame && first_range_) return *first_range_;
   // The cells the view shows.
@@ -62,7 +62,20 @@ ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g, double time) {
   const int j0 = std::clamp(static_cast<int>(std::floor((view.y_min - g.y_min) / g.dy)), 0, g.ny);
   const int j1 = std::clamp(static_cast<int>(std::ceil((view.y_max - g.y_min) / g.dy)), 0, g.ny);
   std::optional<ColourScaleMap> range;
-  if (i0 == 0 && j0 == 0 && i1 == g.nx && j1 == g.ny) {
+  if (!request.grid) {
+    // No grid: the range of the particles in the view.
+    std::vector<float> shown;
+    if (const ParticleView* p = request.particles) {
+      for (std::size_t k = 0; k < p->count; ++k) {
+        if (p->position_x[k] < view.x_min || p->position_x[k] > view.x_max ||
+            p->position_y[k] < view.y_min || p->position_y[k] > view.y_max) {
+          continue;
+        }
+        shown.push_back(static_cast<float>(particle_value(controls_.field, *p, k)));
+      }
+    }
+    range = range_of(shown, controls_.scale);
+  } else if (i0 == 0 && j0 == 0 && i1 == g.nx && j1 == g.ny) {
     range = range_of(cells_, controls_.scale);
   } else {
     std::vector<float> shown;
@@ -78,20 +91,25 @@ ColourScaleMap FrameRenderer::colour_range(const GridGeometry& g, double time) {
   }
   // A blast's initial state is nearly uniform (a small charge in still air): its range would
   // saturate every later frame, so the range is kept from the first frame after t = 0.
-  if (controls_.auto_range == AutoRange::first_frame && time > 0.0) first_range_ = range;
+  if (controls_.auto_range == AutoRange::first_frame && request.time > 0.0) first_range_ = range;
   return *range;
 }
 
 const Frame& FrameRenderer::render(const FrameRequest& request) {
-  const GridGeometry& g = *request.grid.geometry;
+  const GridGeometry g =
+      request.grid ? *request.grid->geometry : domain_geometry(request.scene.domain);
   Frame& frame = frame_;
   frame.timings = {};
   const RenderControls& c = controls_;
 
   // 1.
   auto start = Clock::now();
-  grid_field_values(request.grid, request.gas, c.field, cells_);
-  frame.scale = colour_range(g, request.time);
+  if (request.grid) {
+    grid_field_values(*request.grid, request.gas, c.field, cells_);
+  } else {
+    cells_.clear();
+  }
+  frame.scale = colour_range(g, request);
   frame.timings.field = seconds_since(start);
 
   // 2.
@@ -107,15 +125,20 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
 
   // 3.
   start = Clock::now();
+  // Without a grid there is nothing under the particles: colour them by the field, opaque.
+  const ParticleColouring colouring = !request.grid && c.particles == ParticleColouring::region
+                                          ? ParticleColouring::field
+                                          : c.particles;
+  const double opacity = request.grid ? c.particle_opacity : 1.0;
   const bool with_particles =
-      request.particles && request.particles->count > 0 && c.particles != ParticleColouring::none;
+      request.particles && request.particles->count > 0 && colouring != ParticleColouring::none;
   const RemovedParticles no_removed;
   const RemovedParticles& removed = request.removed ? *request.removed : no_removed;
   const std::vector<std::uint8_t>* particles = nullptr;
-  if (with_particles || (!removed.x.empty() && c.particles == ParticleColouring::region)) {
+  if (with_particles || (!removed.x.empty() && colouring == ParticleColouring::region)) {
     const ParticleView empty;
-    ParticleStyle style{c.particles, c.particle_mode, c.point_size, c.particle_opacity,
-                        c.field,     &colormap_,      frame.scale};
+    ParticleStyle style{colouring, c.particle_mode, c.point_size, opacity,
+                        c.field,   &colormap_,      frame.scale};
     particles =
         &particles_.draw(mapping, with_particles ? *request.particles : empty, style, removed);
   }
@@ -132,15 +155,16 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
   in.image_width = c.width;
   in.image_height = c.height;
   in.plot = layout.plot;
-  in.cells = cells_.data();
+  in.cells = request.grid ? cells_.data() : nullptr;
   in.nx = g.nx;
   in.ny = g.ny;
   in.cell_scale_x = mapping.pixel_width() / g.dx;
   in.cell_scale_y = mapping.pixel_height() / g.dy;
   in.cell_offset_x = (mapping.view.x_min - g.x_min) / g.dx;
   in.cell_offset_y = (mapping.view.y_min - g.y_min) / g.dy;
-  const bool overlay = c.cell_overlay && request.grid.region && !request.grid.region->empty();
-  in.regions = overlay ? request.grid.region->data() : nullptr;
+  const bool overlay =
+      c.cell_overlay && request.grid && request.grid->region && !request.grid->region->empty();
+  in.regions = overlay ? request.grid->region->data() : nullptr;
   in.colormap = &colormap_;
   in.scale = frame.scale;
   in.particles = particles ? particles->data() : nullptr;
@@ -159,7 +183,7 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
     draw_colour_bar(frame.image, layout, *font_, colormap_, frame.scale, ticks, label);
   }
   if (decorated) {
-    const bool region_particles = with_particles && c.particles == ParticleColouring::region;
+    const bool region_particles = with_particles && colouring == ParticleColouring::region;
     draw_legend(frame.image, layout.plot, *font_,
                 legend_entries(region_particles, !removed.x.empty(), overlay));
   }

@@ -24,9 +24,10 @@ namespace blast::render {
 
 using GlContextFactory = std::function<std::unique_ptr<GlContext>(GlBackend)>;
 
+/// Without a grid (SPH alone) the particles are the picture: coloured by the field, opaque.
 struct FrameRequest {
   const Scene& scene;
-  GridView grid;
+  std::optional<GridView> grid;  ///< none for methods without a grid
   const IdealGas& gas;
   const ParticleView* particles = nullptr;    ///< null or empty: no particles
   const RemovedParticles* removed = nullptr;  ///< null: none
@@ -65,7 +66,8 @@ class FrameRenderer {
   [[nodiscard]] std::string context_description() const;
 
  private:
-  [[nodiscard]] ColourScaleMap colour_range(const GridGeometry& geometry, double time);
+  [[nodiscard]] ColourScaleMap colour_range(const GridGeometry& geometry,
+                                            const FrameRequest& request);
 
   RenderControls controls_;
   GlContextFactory context_factory_;

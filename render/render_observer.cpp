@@ -8,6 +8,7 @@
 #include "render/colormap.hpp"
 #include "render/lineout/lineout_writer.hpp"
 #include "render/ticks.hpp"
+#include "render/view_window.hpp"
 #include "scene/render_params.hpp"
 
 namespace blast::render {
@@ -61,9 +62,11 @@ void RenderObserver::on_start(const RunView& view) {
   if (error)
     report() << "render: cannot create folders in " << options_.run_directory << ": "
              << error.message() << "\n";
-  if (auto grid = view.simulation.grid()) {
+  {
+    const auto grid = view.simulation.grid();
+    const GridGeometry geometry = grid ? *grid->geometry : domain_geometry(scene_.domain);
     for (const Lineout& l : scene_.lineouts) {
-      const double outside = lineout_outside_fraction(l, *grid->geometry);
+      const double outside = lineout_outside_fraction(l, geometry);
       if (outside > 0.0) {
         report() << "render: warning: lineout '" << l.name << "' lies "
                  << static_cast<int>(outside * 100 + 0.5)
@@ -82,12 +85,11 @@ void RenderObserver::on_output(const RunView& view) {
 
 void RenderObserver::write_frame(const RunView& view) {
   try {
-    const auto grid = view.simulation.grid();
-    if (!grid) throw std::runtime_error("the method has no grid to draw");
+    const auto grid = view.simulation.grid();  // none for SPH alone: particles only
     const auto particles = view.simulation.particles();
     const RemovedParticles& removed = removals_.update(particles ? &*particles : nullptr);
-    const Frame frame =
-        frames_->render({scene_, *grid, view.simulation.gas(), particles ? &*particles : nullptr,
+    const Frame& frame =
+        frames_->render({scene_, grid, view.simulation.gas(), particles ? &*particles : nullptr,
                          &removed, view.time, view.step});
     const RenderControls& c = scene_.render;
     std::string view_text = "domain";
@@ -132,13 +134,13 @@ void RenderObserver::write_frame(const RunView& view) {
 
 void RenderObserver::write_lineouts(const RunView& view) {
   const auto grid = view.simulation.grid();
-  if (!grid) return;
   const auto particles = view.simulation.particles();
   for (const Lineout& l : scene_.lineouts) {
     try {
       if (!lineout_font_) lineout_font_ = open_font(std::max(11, l.height / 32));
-      const LineoutData data = sample_lineout(l, scene_, *grid, view.simulation.gas(),
-                                              particles ? &*particles : nullptr, view.time);
+      const LineoutData data =
+          sample_lineout(l, scene_, grid ? &*grid : nullptr, view.simulation.gas(),
+                         particles ? &*particles : nullptr, view.time);
       const Image plot = lineout_plot(l, data, scene_.name, view.time, view.step, *lineout_font_);
       PngOptions png{scene_.render.png_compression,
                      {{"Title", scene_.name + " lineout " + l.name},

@@ -11,4 +11,15 @@ ViewWindow frame_view(const RenderControls& controls, const GridGeometry& grid) 
   return {grid.x_min, grid.x_min + grid.nx * grid.dx, grid.y_min, grid.y_min + grid.ny * grid.dy};
 }
 
+GridGeometry domain_geometry(const Domain& domain) {
+  GridGeometry g;
+  g.nx = g.ny = 1;
+  g.ghost_cells = 0;
+  g.x_min = domain.x_min;
+  g.y_min = domain.y_min;
+  g.dx = domain.x_max - domain.x_min;
+  g.dy = domain.y_max - domain.y_min;
+  return g;
+}
+
 }  // namespace blast::render

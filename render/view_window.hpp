@@ -5,6 +5,7 @@
 
 #include "fvm/grid.hpp"
 #include "scene/render_controls.hpp"
+#include "scene/scene.hpp"
 
 namespace blast::render {
 
@@ -16,6 +17,10 @@ struct ViewWindow {
 
 /// The scene's [render] view, or the whole grid.
 [[nodiscard]] ViewWindow frame_view(const RenderControls& controls, const GridGeometry& grid);
+
+/// One cell covering the scene's domain: the geometry of a frame or lineout of a method without a
+/// grid (SPH alone).
+[[nodiscard]] GridGeometry domain_geometry(const Domain& domain);
 
 struct PixelMapping {
   ViewWindow view;

@@ -99,9 +99,15 @@ void FieldPass::draw(const FieldPassInput& in, Image& image) {
   framebuffer_.bind(width, height);
 
   // Textures: the field, the region flags, the colour table, the particles.
-  cells_.upload(0, GL_R32F, in.nx, in.ny, GL_RED, GL_FLOAT, in.cells);
+  const float no_cell = 0.0f;
+  const bool with_cells = in.cells && in.nx > 0 && in.ny > 0;
+  if (with_cells) {
+    cells_.upload(0, GL_R32F, in.nx, in.ny, GL_RED, GL_FLOAT, in.cells);
+  } else {
+    cells_.upload(0, GL_R32F, 1, 1, GL_RED, GL_FLOAT, &no_cell);
+  }
   const std::uint8_t no_region = 0;
-  if (in.regions) {
+  if (in.regions && with_cells) {
     regions_.upload(1, GL_R8UI, in.nx, in.ny, GL_RED_INTEGER, GL_UNSIGNED_BYTE, in.regions);
   } else {
     regions_.upload(1, GL_R8UI, 1, 1, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &no_region);
@@ -136,13 +142,13 @@ void FieldPass::draw(const FieldPassInput& in, Image& image) {
                static_cast<float>(in.cell_scale_y));
   gl.Uniform2f(program_.uniform("cell_offset"), static_cast<float>(in.cell_offset_x),
                static_cast<float>(in.cell_offset_y));
-  gl.Uniform2i(program_.uniform("cell_count"), in.nx, in.ny);
+  gl.Uniform2i(program_.uniform("cell_count"), with_cells ? in.nx : 0, with_cells ? in.ny : 0);
   const bool log = in.scale.scale == ColourScale::log;
   gl.Uniform2f(program_.uniform("value_range"),
                static_cast<float>(log ? std::log10(in.scale.low) : in.scale.low),
                static_cast<float>(log ? std::log10(in.scale.high) : in.scale.high));
   gl.Uniform1i(program_.uniform("log_scale"), log ? 1 : 0);
-  gl.Uniform1i(program_.uniform("show_regions"), in.regions ? 1 : 0);
+  gl.Uniform1i(program_.uniform("show_regions"), in.regions && with_cells ? 1 : 0);
   gl.Uniform1i(program_.uniform("show_particles"), in.particles ? 1 : 0);
   set_colour(gl, program_.uniform("outside_colour"), in.outside);
   set_colour(gl, program_.uniform("invalid_colour"), in.invalid);

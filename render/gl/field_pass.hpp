@@ -19,7 +19,7 @@ struct FieldPassInput {
   int image_width = 0, image_height = 0;
   PixelRect plot;  ///< the plot area in image pixels (top-down)
 
-  const float* cells = nullptr;  ///< [ny][nx] field values
+  const float* cells = nullptr;  ///< [ny][nx] field values; null: no grid (particles only)
   int nx = 0, ny = 0;
   /// Cell coordinates of a point p in plot pixels (from the plot's lower-left corner):
   /// cell = p * cell_scale + cell_offset; cell (i, j) covers [i, i + 1) x [j, j + 1).

@@ -8,6 +8,7 @@
 #include "reference/riemann_reference.hpp"
 #include "reference/sedov_taylor.hpp"
 #include "render/field_values.hpp"
+#include "render/view_window.hpp"
 
 namespace blast::render {
 namespace {
@@ -85,20 +86,23 @@ double lineout_outside_fraction(const Lineout& l, const GridGeometry& g) {
   return outside / static_cast<double>(n + 1);
 }
 
-LineoutData sample_lineout(const Lineout& l, const Scene& scene, const GridView& grid,
+LineoutData sample_lineout(const Lineout& l, const Scene& scene, const GridView* grid,
                            const IdealGas& gas, const ParticleView* particles, double time) {
-  const GridGeometry& g = *grid.geometry;
+  const GridGeometry g = grid ? *grid->geometry : domain_geometry(scene.domain);
   const Segment seg(l);
   LineoutData data;
   data.length = seg.length;
 
   // The FVM profile.
-  const int n = sample_count(l, g, seg.length);
+  // Without a grid, the exact curve still needs a fine sampling.
+  const int n = grid ? sample_count(l, g, seg.length) : (l.samples >= 2 ? l.samples : 400);
   for (int k = 0; k < n; ++k) {
     const double s = seg.length * k / (n - 1);
     const double x = seg.px(s), y = seg.py(s);
     int i = 0, j = 0;
-    if (cell_of(g, x, y, i, j)) data.fvm.add(s, x, y, grid_cell_value(grid, gas, l.field, i, j));
+    if (grid && cell_of(g, x, y, i, j)) {
+      data.fvm.add(s, x, y, grid_cell_value(*grid, gas, l.field, i, j));
+    }
   }
 
   // SPH particles within the distance of the segment.

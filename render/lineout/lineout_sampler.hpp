@@ -39,8 +39,14 @@ struct LineoutData {
 /// The fraction of the segment outside the domain (0 when inside), for a warning.
 [[nodiscard]] double lineout_outside_fraction(const Lineout& lineout, const GridGeometry& grid);
 
+/// `grid` null (SPH alone): no FVM profile; the segment is clipped to the scene's domain.
 [[nodiscard]] LineoutData sample_lineout(const Lineout& lineout, const Scene& scene,
-                                         const GridView& grid, const IdealGas& gas,
+                                         const GridView* grid, const IdealGas& gas,
                                          const ParticleView* particles, double time);
+[[nodiscard]] inline LineoutData sample_lineout(const Lineout& lineout, const Scene& scene,
+                                                const GridView& grid, const IdealGas& gas,
+                                                const ParticleView* particles, double time) {
+  return sample_lineout(lineout, scene, &grid, gas, particles, time);
+}
 
 }  // namespace blast::render

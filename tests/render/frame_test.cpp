@@ -147,6 +147,27 @@ TEST_CASE("a particle lands on the right pixel with its region colour", "[render
   CHECK(frame.image.at(5, 50) == field);  // far from both
 }
 
+TEST_CASE("without a grid the particles are the picture, coloured by the field", "[render]") {
+  Scene scene;
+  scene.domain = {0.0, 1.0, 0.0, 1.0, 0.1};
+  TestParticles p;
+  p.add(0.255, 0.855, 0.01, 2.0, 0.005);  // density 2 at pixel (25, 14 from the top)
+  p.add(0.655, 0.155, 0.01, 4.0, 0.005);  // density 4 at pixel (65, 84)
+  const ParticleView view = p.view();
+  RenderControls c = plain_frame(100, 100);
+  c.particle_mode = ParticleMode::points;
+  c.point_size = 1;
+  FrameRenderer renderer(c);  // particles = "region" by default: replaced by the field
+  const IdealGas gas;
+  const Frame& frame = renderer.render({scene, std::nullopt, gas, &view, nullptr, 0.5, 3});
+  CHECK(frame.scale.low == Approx(2.0).epsilon(1e-6));  // the range of the particles
+  CHECK(frame.scale.high == Approx(4.0).epsilon(1e-6));
+  const Colormap viridis(ColormapName::viridis);
+  CHECK(frame.image.at(25, 14) == viridis.table()[0]);  // opaque, whatever the opacity key
+  CHECK(frame.image.at(65, 84) == viridis.table()[255]);
+  CHECK(frame.image.at(5, 50) == FieldPassInput{}.outside);  // no grid: nothing under them
+}
+
 TEST_CASE("the colour bar and the title put ink where expected", "[render]") {
   const TestGrid grid = counting_grid();
   RenderControls c;

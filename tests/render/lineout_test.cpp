@@ -92,6 +92,18 @@ TEST_CASE("particles near the segment are projected onto it", "[render]") {
   CHECK(sample_lineout(wide, scene, grid.view(), grid.gas, &view, 1e-3).sph.distance.size() == 3);
 }
 
+TEST_CASE("without a grid a lineout has the particles and the exact curve", "[render]") {
+  const Scene scene = sod_scene();
+  TestParticles p;
+  p.add(0.7, 0.05, 1.0, 0.3, 0.01);
+  const ParticleView view = p.view();
+  const IdealGas gas;
+  const LineoutData data = sample_lineout(along_x(), scene, nullptr, gas, &view, 0.1);
+  CHECK(data.fvm.empty());
+  CHECK(data.sph.distance.size() == 1);
+  CHECK(data.reference.distance.size() > 100);
+}
+
 TEST_CASE("a point blast marks the Sedov-Taylor shock radius", "[render]") {
   Scene scene;
   scene.name = "sedov";
