@@ -1,99 +1,76 @@
 // The unsplit CTU step; see ctu_solver.hpp. Step numbers refer to
 // ../shared/reference/fvm-scheme-notes.md, "One step".
 //
-// Index ranges: with L = -ng and H = n + ng the full extent of an axis, each stage is computed on
-// the widest range its stencil allows. With ng >= 4 the final fluxes of every interior face are
-// available:
-//   primitives        [L, H)
-//   1D flattening     [L+2, H-2) along its axis (needs p at +-2)
-//   2D flattening     [L+3, H-3) both axes (min with the upstream neighbour)
-//   slopes, tracing   [L+3, H-3) both axes (fourth-order slopes use MC slopes at +-1)
-//   predictor fluxes  faces [L+4, H-3) along the axis, cells [L+3, H-3) across it
-//   corrected fluxes  interior faces only
+// Organisation. Steps 1 and 3 (ghost cells, primitives) are one pass over the grid. Steps 4-10
+// then run on tiles: rectangles of up to 1024 columns by a strip of rows, shared out to the
+// threads dynamically. A tile is swept row by row, bottom to top; at row r it runs steps 4-6 for
+// row r, steps 7-9 for the y faces below row r and the x faces of row r - 1, and step 10 for row
+// r - 1. Each stage keeps only its last two or three rows (ctu::TileRows, 87 rows of the tile's
+// width), so that the traced states and fluxes stay in L2 instead of going through some 40
+// grid-sized arrays. The kernels are in ctu_rows.cpp, the row-wise Riemann solvers in
+// riemann_rows.cpp.
+//
+// Index ranges of a tile, in its local columns [0, w) and rows [j0, j1) (ng >= 4 ghost cells):
+//   x flattening, x MC slopes   columns [-2, w + 1]       (p at +-2, MC4 needs MC at +-1)
+//   y flattening, y MC slopes   rows [j0 - 2, j1 + 1]
+//   xi, slopes, tracing         columns [-1, w], rows [j0 - 1, j1]
+//   predictor x fluxes          faces [0, w], rows [j0 - 1, j1]
+//   predictor y fluxes          columns [-1, w], faces below rows [j0, j1]
+//   corrected x fluxes          faces [0, w], rows [j0, j1)
+//   corrected y fluxes          columns [0, w), faces below rows [j0, j1]
+// These are exactly the states and fluxes the interior update needs. Faces on a tile's edge are
+// computed by both tiles that share them, the same way. Step 10 reads conserved_ (the viscous
+// fluxes need U on both sides of a face) and writes updated_, so no tile writes what another
+// reads; the two are swapped at the end.
 #include "fvm/ctu_solver.hpp"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
-#include "fvm/reconstruction.hpp"
-#include "riemann/exact.hpp"
-#include "riemann/hllc.hpp"
+#include "fvm/ctu_rows.hpp"
+#include "fvm/riemann_rows.hpp"
 
 namespace blast {
 
-void FaceStates::resize(std::size_t n) {
-  density.assign(n, 0.0);
-  normal_velocity.assign(n, 0.0);
-  tangential_velocity.assign(n, 0.0);
-  pressure.assign(n, 0.0);
-}
-
-void FaceFluxes::resize(std::size_t n) {
-  mass.assign(n, 0.0);
-  momentum_x.assign(n, 0.0);
-  momentum_y.assign(n, 0.0);
-  energy.assign(n, 0.0);
-}
-
-/// One direction of the grid: neighbours along it are `offset` apart in storage.
-struct CtuSolver::Axis {
-  bool is_x = true;
-  std::ptrdiff_t offset = 1;
-  double spacing = 1.0;
-  int cells = 0;  ///< interior cells along the axis
-  int cross_cells = 0;
-  const CellField* normal_velocity = nullptr;
-  const CellField* tangential_velocity = nullptr;
-};
-
 namespace {
 
-/// Calls body(i, j, k) for every cell (i, j) of the ranges, k its storage index; rows in parallel.
-template <class Body>
-void for_cells(const GridGeometry& g, IndexRange range_i, IndexRange range_j, Body&& body) {
-#pragma omp parallel for schedule(static)
-  for (int j = range_j.begin; j < range_j.end; ++j) {
-    const std::size_t row = g.index(0, j);
-    for (int i = range_i.begin; i < range_i.end; ++i) {
-      body(i, j, row + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i)));
+// Tiling. Wider tiles stream the grid's rows in longer runs (measured: 1024 columns ~10% faster
+// than 256); 1024 columns of TileRows are ~720 kB, what a 1 MB L2 holds. The two halo rows of a
+// strip are traced twice, so strips should not be too short; a few tiles per thread let a core
+// slowed down by other work hand its share to the others.
+constexpr int kTileColumns = 1024;
+constexpr int kMinTileRows = 16;
+constexpr int kTilesPerThread = 4;
+
+int tile_columns(const GridGeometry& g) {
+  const int tiles_x = (g.nx + kTileColumns - 1) / kTileColumns;
+  return (g.nx + tiles_x - 1) / tiles_x;
+}
+
+/// Copies the ghost cells of `from` into `to` (the interior is left alone).
+void copy_ghost_cells(const GridGeometry& g, const ConservedFields& from, ConservedFields& to) {
+  const int ng = g.ghost_cells;
+  auto copy = [&](std::size_t begin, std::size_t end) {
+    for (auto [source, target] :
+         {std::pair{&from.density, &to.density}, std::pair{&from.momentum_x, &to.momentum_x},
+          std::pair{&from.momentum_y, &to.momentum_y}, std::pair{&from.energy, &to.energy}}) {
+      std::copy(source->begin() + begin, source->begin() + end, target->begin() + begin);
+    }
+  };
+  for (int j = -ng; j < g.ny + ng; ++j) {
+    if (j < 0 || j >= g.ny) {
+      copy(g.index(-ng, j), g.index(g.nx + ng - 1, j) + 1);
+    } else {
+      copy(g.index(-ng, j), g.index(0, j));
+      copy(g.index(g.nx, j), g.index(g.nx + ng - 1, j) + 1);
     }
   }
-}
-
-/// The (i, j) ranges of an axis-oriented stage: `along` on the axis, `across` on the other.
-struct Ranges {
-  IndexRange i, j;
-};
-Ranges oriented(bool is_x, IndexRange along, IndexRange across) {
-  return is_x ? Ranges{along, across} : Ranges{across, along};
-}
-
-RiemannState face_state(const FaceStates& faces, std::size_t k) {
-  return {faces.density[k], faces.normal_velocity[k], faces.tangential_velocity[k],
-          faces.pressure[k]};
-}
-
-void store_face_state(FaceStates& faces, std::size_t k, const RiemannState& s) {
-  faces.density[k] = s.density;
-  faces.normal_velocity[k] = s.normal_velocity;
-  faces.tangential_velocity[k] = s.tangential_velocity;
-  faces.pressure[k] = s.pressure;
-}
-
-/// Face-frame flux -> Cartesian components.
-void store_flux(FaceFluxes& fluxes, std::size_t k, const RiemannFlux& f, bool is_x) {
-  fluxes.mass[k] = f.mass;
-  fluxes.momentum_x[k] = is_x ? f.normal_momentum : f.tangential_momentum;
-  fluxes.momentum_y[k] = is_x ? f.tangential_momentum : f.normal_momentum;
-  fluxes.energy[k] = f.energy;
-}
-
-bool physical(const RiemannState& s) {
-  return s.density > 0.0 && s.pressure > 0.0 && std::isfinite(s.density) &&
-         std::isfinite(s.pressure);
 }
 
 }  // namespace
@@ -109,50 +86,48 @@ CtuSolver::CtuSolver(const GridGeometry& geometry, const BoundarySet& boundaries
     throw std::invalid_argument("the grid needs at least as many cells per axis as ghost cells (" +
                                 std::to_string(geometry_.ghost_cells) + ")");
   }
-  riemann_flux_ = params_.riemann == RiemannSolverKind::exact ? &exact_flux : &hllc_flux;
   const std::size_t n = geometry_.size();
   conserved_.resize(n);
   primitives_.resize(n);
-  if (params_.flattening) {
-    flattening_.assign(n, 1.0);
-    flattening_x_.assign(n, 1.0);
-    flattening_y_.assign(n, 1.0);
-  }
-  for (FaceStates* f : {&slopes_x_, &slopes_y_, &left_x_, &right_x_, &left_y_, &right_y_}) {
-    f->resize(n);
-  }
-  for (FaceFluxes* f : {&predictor_x_, &predictor_y_, &flux_x_, &flux_y_}) f->resize(n);
-  if (params_.artificial_viscosity > 0.0) corner_divergence_.assign(n, 0.0);
+  updated_.resize(n);
 }
 
-std::size_t CtuSolver::memory_bytes(const GridGeometry& geometry, const FvmParams& params) {
-  // conserved 4, primitives 5, slopes 8, traced face states 16, fluxes 16
-  std::size_t arrays = 4 + 5 + 8 + 16 + 16;
-  if (params.flattening) arrays += 3;
-  if (params.artificial_viscosity > 0.0) arrays += 1;
-  return arrays * geometry.size() * sizeof(double);
+std::size_t CtuSolver::memory_bytes(const GridGeometry& geometry, const FvmParams&) {
+  // conserved 4, updated 4, primitives 5; the rows of one tile per thread
+  const std::size_t arrays = 4 + 4 + 5;
+  const std::size_t rows =
+      ctu::TileRows::storage_size(tile_columns(geometry), geometry.ghost_cells);
+  return (arrays * geometry.size() + rows * static_cast<std::size_t>(omp_get_max_threads())) *
+         sizeof(double);
 }
 
 // Steps 1 and 3: ghost cells, then q = (rho, u, v, p) and c in every cell.
 void CtuSolver::update_primitives() {
   fill_ghost_cells(geometry_, boundaries_, conserved_);
+  const GridGeometry& g = geometry_;
   const auto& u = conserved_;
   auto& q = primitives_;
   const double gamma = gas_.gamma;
-  for_cells(geometry_, geometry_.with_ghosts_x(), geometry_.with_ghosts_y(),
-            [&](int, int, std::size_t k) {
-              const double density = u.density[k];
-              const double velocity_x = u.momentum_x[k] / density;
-              const double velocity_y = u.momentum_y[k] / density;
-              const double kinetic =
-                  0.5 * (u.momentum_x[k] * velocity_x + u.momentum_y[k] * velocity_y);
-              const double pressure = (gamma - 1.0) * (u.energy[k] - kinetic);
-              q.density[k] = density;
-              q.velocity_x[k] = velocity_x;
-              q.velocity_y[k] = velocity_y;
-              q.pressure[k] = pressure;
-              q.sound_speed[k] = std::sqrt(gamma * std::max(pressure, 0.0) / density);
-            });
+#pragma omp parallel for schedule(static)
+  for (int j = -g.ghost_cells; j < g.ny + g.ghost_cells; ++j) {
+    const std::size_t row = g.index(-g.ghost_cells, j);
+    const double* density = u.density.data() + row;
+    const double* momentum_x = u.momentum_x.data() + row;
+    const double* momentum_y = u.momentum_y.data() + row;
+    const double* energy = u.energy.data() + row;
+#pragma omp simd
+    for (int i = 0; i < g.stride(); ++i) {
+      const double velocity_x = momentum_x[i] / density[i];
+      const double velocity_y = momentum_y[i] / density[i];
+      const double kinetic = 0.5 * (momentum_x[i] * velocity_x + momentum_y[i] * velocity_y);
+      const double pressure = (gamma - 1.0) * (energy[i] - kinetic);
+      q.density[row + i] = density[i];
+      q.velocity_x[row + i] = velocity_x;
+      q.velocity_y[row + i] = velocity_y;
+      q.pressure[row + i] = pressure;
+      q.sound_speed[row + i] = std::sqrt(gamma * std::max(pressure, 0.0) / density[i]);
+    }
+  }
 }
 
 // Step 2 (without the first-step factor and growth cap, which belong to the run's time control).
@@ -173,224 +148,184 @@ double CtuSolver::cfl_time_step() const {
   return params_.cfl * dt;
 }
 
-// Step 4a: the flattening coefficient xi (notes, "Flattening").
-void CtuSolver::compute_flattening() {
+void CtuSolver::advance(double dt) {
+  update_primitives();  // steps 1 and 3
+  // Steps 4-10, tile by tile: tiles_x columns of tiles times `strips` rows of them.
   const GridGeometry& g = geometry_;
-  const auto& q = primitives_;
-  const FlatteningParams fp{params_.flattening_z0, params_.flattening_z1,
-                            params_.flattening_delta};
-  const int ng = g.ghost_cells;
-  auto flatten_axis = [&](std::ptrdiff_t s, const CellField& velocity, CellField& out,
-                          Ranges r) {
-    for_cells(g, r.i, r.j, [&](int, int, std::size_t k) {
-      out[k] = flattening_1d(q.pressure[k - 2 * s], q.pressure[k - s], q.pressure[k + s],
-                             q.pressure[k + 2 * s], velocity[k - s], velocity[k + s], fp);
-    });
-  };
-  const IndexRange all_x = g.with_ghosts_x(), all_y = g.with_ghosts_y();
-  flatten_axis(1, q.velocity_x, flattening_x_, {{2 - ng, g.nx + ng - 2}, all_y});
-  flatten_axis(g.stride(), q.velocity_y, flattening_y_, {all_x, {2 - ng, g.ny + ng - 2}});
-  // xi = min(xi_x(i), xi_x(upstream in x), xi_y(j), xi_y(upstream in y)); upstream is the side
-  // of higher pressure, the side the shock comes from. On a tie both neighbours count, so that
-  // mirrored flows are flattened alike.
-  const std::ptrdiff_t sy = g.stride();
-  auto upstream = [&](const CellField& xi, std::size_t k, std::ptrdiff_t s) {
-    const double high = q.pressure[k + s], low = q.pressure[k - s];
-    if (high > low) return xi[k + s];
-    if (low > high) return xi[k - s];
-    return std::min(xi[k + s], xi[k - s]);
-  };
-  for_cells(g, {3 - ng, g.nx + ng - 3}, {3 - ng, g.ny + ng - 3}, [&](int, int, std::size_t k) {
-    flattening_[k] = std::min(std::min(flattening_x_[k], upstream(flattening_x_, k, 1)),
-                              std::min(flattening_y_[k], upstream(flattening_y_, k, sy)));
-  });
-}
-
-// Step 4b: limited primitive-variable slopes along one axis, times xi.
-void CtuSolver::compute_slopes(const Axis& axis, FaceStates& slopes) {
-  const GridGeometry& g = geometry_;
-  const auto& q = primitives_;
-  const int ng = g.ghost_cells;
-  const std::ptrdiff_t s = axis.offset;
-  const CellField& un = *axis.normal_velocity;
-  const CellField& ut = *axis.tangential_velocity;
-  const bool fourth_order = params_.limiter == SlopeLimiter::mc_fourth_order;
-  const bool flatten = params_.flattening;
-  auto slope_of = [&](const CellField& f, std::size_t k) {
-    if (!fourth_order) return mc_slope(f[k - s], f[k], f[k + s]);
-    const double mc_minus = mc_slope(f[k - 2 * s], f[k - s], f[k]);
-    const double mc_plus = mc_slope(f[k], f[k + s], f[k + 2 * s]);
-    return mc4_slope(f[k - s], f[k], f[k + s], mc_minus, mc_plus);
-  };
-  const Ranges r = oriented(axis.is_x, {3 - ng, axis.cells + ng - 3},
-                            {3 - ng, axis.cross_cells + ng - 3});
-  for_cells(g, r.i, r.j, [&](int, int, std::size_t k) {
-    const double xi = flatten ? flattening_[k] : 1.0;
-    slopes.density[k] = xi * slope_of(q.density, k);
-    slopes.normal_velocity[k] = xi * slope_of(un, k);
-    slopes.tangential_velocity[k] = xi * slope_of(ut, k);
-    slopes.pressure[k] = xi * slope_of(q.pressure, k);
-  });
-}
-
-// Step 5: characteristic tracing. Cell k gives the right state of its low face (face k) and the
-// left state of its high face (face k + offset). A non-physical traced state falls back to the
-// cell's own state (first order), counted.
-void CtuSolver::trace(const Axis& axis, const FaceStates& slopes, double dt, FaceStates& left,
-                      FaceStates& right) {
-  const GridGeometry& g = geometry_;
-  const auto& q = primitives_;
-  const int ng = g.ghost_cells;
-  const std::ptrdiff_t s = axis.offset;
-  const double dt_over_dx = dt / axis.spacing;
-  const Ranges r = oriented(axis.is_x, {3 - ng, axis.cells + ng - 3},
-                            {3 - ng, axis.cross_cells + ng - 3});
-  std::int64_t fallbacks = 0;
-  // Rows are independent except that cell k writes face k + s, which cell k + s does not write
-  // (it writes the other side); so the parallel loop has no races.
-  for_cells(g, r.i, r.j, [&](int, int, std::size_t k) {
-    const RiemannState cell{q.density[k], (*axis.normal_velocity)[k],
-                            (*axis.tangential_velocity)[k], q.pressure[k]};
-    TracedFaceStates traced =
-        trace_to_faces(cell, face_state(slopes, k), q.sound_speed[k], dt_over_dx);
-    if (!physical(traced.high_face_left)) {
-      traced.high_face_left = cell;
-#pragma omp atomic
-      ++fallbacks;
-    }
-    if (!physical(traced.low_face_right)) {
-      traced.low_face_right = cell;
-#pragma omp atomic
-      ++fallbacks;
-    }
-    store_face_state(left, k + s, traced.high_face_left);
-    store_face_state(right, k, traced.low_face_right);
-  });
-  fallbacks_.traced_face_states += fallbacks;
-}
-
-// Step 6: Riemann problems on the normal-only traced states.
-void CtuSolver::solve_predictor_fluxes(const Axis& axis, const FaceStates& left,
-                                       const FaceStates& right, FaceFluxes& fluxes) {
-  const GridGeometry& g = geometry_;
-  const int ng = g.ghost_cells;
-  const double gamma = gas_.gamma;
-  const Ranges r = oriented(axis.is_x, {4 - ng, axis.cells + ng - 3},
-                            {3 - ng, axis.cross_cells + ng - 3});
-  for_cells(g, r.i, r.j, [&](int, int, std::size_t k) {
-    store_flux(fluxes, k, riemann_flux_(face_state(left, k), face_state(right, k), gamma),
-               axis.is_x);
-  });
-}
-
-// Step 9a: velocity divergence at the corners (i-1/2, j-1/2), two-cell averages
-// (Colella & Woodward 1984, eq. 4.5).
-void CtuSolver::compute_corner_divergence() {
-  const GridGeometry& g = geometry_;
-  const auto& q = primitives_;
-  const std::ptrdiff_t sy = g.stride();
-  for_cells(g, {0, g.nx + 1}, {0, g.ny + 1}, [&](int, int, std::size_t k) {
-    const CellField& u = q.velocity_x;
-    const CellField& v = q.velocity_y;
-    const double du_dx = 0.5 * ((u[k] - u[k - 1]) + (u[k - sy] - u[k - sy - 1])) / g.dx;
-    const double dv_dy = 0.5 * ((v[k] - v[k - sy]) + (v[k - 1] - v[k - 1 - sy])) / g.dy;
-    corner_divergence_[k] = du_dx + dv_dy;
-  });
-}
-
-// Steps 7-9: transverse flux corrections of the face states in conservative form, the second
-// Riemann solve, and artificial viscosity. Face (i, j) of x lies between cells k - 1 (left) and
-// k (right); the transverse fluxes come from the predictor fluxes of the other axis.
-void CtuSolver::solve_corrected_fluxes(const Axis& axis, double dt) {
-  const GridGeometry& g = geometry_;
-  const double gamma = gas_.gamma;
-  const std::ptrdiff_t s = axis.offset;                        // along the axis
-  const std::ptrdiff_t t = axis.is_x ? g.stride() : 1;         // across the axis
-  const double dt_over_2d_across = dt / (2.0 * (axis.is_x ? g.dy : g.dx));
-  const FaceStates& left = axis.is_x ? left_x_ : left_y_;
-  const FaceStates& right = axis.is_x ? right_x_ : right_y_;
-  const FaceFluxes& across = axis.is_x ? predictor_y_ : predictor_x_;
-  FaceFluxes& out = axis.is_x ? flux_x_ : flux_y_;
-  const double viscosity = params_.artificial_viscosity;
-  const auto& u = conserved_;
-
-  // Converts a face-frame primitive state to Cartesian conserved, subtracts the transverse flux
-  // difference of the cell it came from (whose across-faces are `cell` and `cell + t`), and
-  // converts back to the face frame.
-  auto corrected = [&](const RiemannState& traced, std::size_t cell,
-                       std::int64_t& fallbacks) -> RiemannState {
-    const double vx = axis.is_x ? traced.normal_velocity : traced.tangential_velocity;
-    const double vy = axis.is_x ? traced.tangential_velocity : traced.normal_velocity;
-    Conserved c = gas_.to_conserved({traced.density, vx, vy, traced.pressure});
-    c.density -= dt_over_2d_across * (across.mass[cell + t] - across.mass[cell]);
-    c.momentum_x -= dt_over_2d_across * (across.momentum_x[cell + t] - across.momentum_x[cell]);
-    c.momentum_y -= dt_over_2d_across * (across.momentum_y[cell + t] - across.momentum_y[cell]);
-    c.energy -= dt_over_2d_across * (across.energy[cell + t] - across.energy[cell]);
-    const Primitive p = gas_.to_primitive(c);
-    const RiemannState result{p.density, axis.is_x ? p.velocity_x : p.velocity_y,
-                              axis.is_x ? p.velocity_y : p.velocity_x, p.pressure};
-    if (physical(result)) return result;
-    ++fallbacks;
-    return traced;
-  };
-
-  const Ranges r = oriented(axis.is_x, {0, axis.cells + 1}, {0, axis.cross_cells});
-  std::int64_t fallbacks = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
-  for (int j = r.j.begin; j < r.j.end; ++j) {
-    for (int i = r.i.begin; i < r.i.end; ++i) {
-      const std::size_t k = g.index(i, j);
-      const RiemannState state_left = corrected(face_state(left, k), k - s, fallbacks);
-      const RiemannState state_right = corrected(face_state(right, k), k, fallbacks);
-      store_flux(out, k, riemann_flux_(state_left, state_right, gamma), axis.is_x);
-      if (viscosity > 0.0) {
-        // Face divergence: mean of the face's two corners; nu = cvisc max(-div dx, 0)
-        // (Colella & Woodward 1984 eq. 4.5), added as a diffusive flux of every component.
-        const double divergence = 0.5 * (corner_divergence_[k] + corner_divergence_[k + t]);
-        const double nu = viscosity * std::max(-divergence * axis.spacing, 0.0);
-        out.mass[k] += nu * (u.density[k - s] - u.density[k]);
-        out.momentum_x[k] += nu * (u.momentum_x[k - s] - u.momentum_x[k]);
-        out.momentum_y[k] += nu * (u.momentum_y[k - s] - u.momentum_y[k]);
-        out.energy[k] += nu * (u.energy[k - s] - u.energy[k]);
-      }
+  const int threads = omp_get_max_threads();
+  const int tiles_x = (g.nx + kTileColumns - 1) / kTileColumns;
+  const int strips = std::clamp((kTilesPerThread * threads + tiles_x - 1) / tiles_x, 1,
+                                std::max(1, g.ny / kMinTileRows));
+  const int tiles = tiles_x * strips;
+  if (tile_rows_.size() < static_cast<std::size_t>(threads)) tile_rows_.resize(threads);
+  std::int64_t traced_fallbacks = 0, corrected_fallbacks = 0;
+#pragma omp parallel reduction(+ : traced_fallbacks, corrected_fallbacks)
+  {
+    ctu::TileRows rows(tile_rows_[static_cast<std::size_t>(omp_get_thread_num())], tile_columns(g),
+                       g.ghost_cells);
+#pragma omp for schedule(dynamic, 1)
+    for (int t = 0; t < tiles; ++t) {
+      const int tx = t % tiles_x, ty = t / tiles_x;
+      const Tile tile{g.nx * tx / tiles_x, g.nx * (tx + 1) / tiles_x, g.ny * ty / strips,
+                      g.ny * (ty + 1) / strips};
+      sweep_tile(tile, dt, rows, traced_fallbacks, corrected_fallbacks);
     }
   }
-  fallbacks_.transverse_corrections += fallbacks;
+  fallbacks_.traced_face_states += traced_fallbacks;
+  fallbacks_.transverse_corrections += corrected_fallbacks;
+  // The ghost cells keep the values filled at step 1, as if updated in place.
+  copy_ghost_cells(g, conserved_, updated_);
+  std::swap(conserved_, updated_);
 }
 
-// Step 10: conservative update of the interior cells.
-void CtuSolver::apply_update(double dt) {
+// Steps 4-10 for one tile (see the top of the file for the order and the index ranges).
+void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
+                           std::int64_t& traced_fallbacks, std::int64_t& corrected_fallbacks) {
+  using ctu::TileRows;
   const GridGeometry& g = geometry_;
-  const double dt_dx = dt / g.dx, dt_dy = dt / g.dy;
+  const PrimitiveFields& q = primitives_;
+  const ConservedFields& u = conserved_;
   const std::ptrdiff_t sy = g.stride();
-  auto update = [&](CellField& field, const CellField& fx, const CellField& fy) {
-    for_cells(g, geometry_.interior_x(), geometry_.interior_y(), [&](int, int, std::size_t k) {
-      field[k] += dt_dx * (fx[k] - fx[k + 1]) + dt_dy * (fy[k] - fy[k + sy]);
-    });
-  };
-  update(conserved_.density, flux_x_.mass, flux_y_.mass);
-  update(conserved_.momentum_x, flux_x_.momentum_x, flux_y_.momentum_x);
-  update(conserved_.momentum_y, flux_x_.momentum_y, flux_y_.momentum_y);
-  update(conserved_.energy, flux_x_.energy, flux_y_.energy);
-}
+  const int w = tile.i_end - tile.i_begin, j0 = tile.j_begin, j1 = tile.j_end;
+  const double gamma = gas_.gamma;
+  const FluxRowFunction riemann = flux_row_function(params_.riemann);
+  const bool flatten = params_.flattening;
+  const bool fourth_order = params_.limiter == SlopeLimiter::mc_fourth_order;
+  const double viscosity = params_.artificial_viscosity;
+  const FlatteningParams fp{params_.flattening_z0, params_.flattening_z1, params_.flattening_delta};
 
-void CtuSolver::advance(double dt) {
-  update_primitives();
-  const Axis x_axis{true, 1, geometry_.dx, geometry_.nx, geometry_.ny, &primitives_.velocity_x,
-                    &primitives_.velocity_y};
-  const Axis y_axis{false, geometry_.stride(), geometry_.dy, geometry_.ny, geometry_.nx,
-                    &primitives_.velocity_y, &primitives_.velocity_x};
-  if (params_.flattening) compute_flattening();
-  compute_slopes(x_axis, slopes_x_);
-  compute_slopes(y_axis, slopes_y_);
-  trace(x_axis, slopes_x_, dt, left_x_, right_x_);
-  trace(y_axis, slopes_y_, dt, left_y_, right_y_);
-  solve_predictor_fluxes(x_axis, left_x_, right_x_, predictor_x_);
-  solve_predictor_fluxes(y_axis, left_y_, right_y_, predictor_y_);
-  if (params_.artificial_viscosity > 0.0) compute_corner_divergence();
-  solve_corrected_fluxes(x_axis, dt);
-  solve_corrected_fluxes(y_axis, dt);
-  apply_update(dt);
+  // Row r of a grid field from the tile's first column: [i] is cell (i_begin + i, r).
+  auto at = [&](const CellField& f, int r) { return f.data() + g.index(tile.i_begin, r); };
+  auto at_mut = [&](CellField& f, int r) { return f.data() + g.index(tile.i_begin, r); };
+  // The primitives along each axis in its face frame: x (rho, u, v, p), y (rho, v, u, p).
+  auto x_cells = [&](int r) {
+    return ctu::AxisCells{at(q.density, r),  at(q.velocity_x, r),  at(q.velocity_y, r),
+                          at(q.pressure, r), at(q.sound_speed, r), 1};
+  };
+  auto y_cells = [&](int r) {
+    return ctu::AxisCells{at(q.density, r),  at(q.velocity_y, r),  at(q.velocity_x, r),
+                          at(q.pressure, r), at(q.sound_speed, r), sy};
+  };
+  auto cells = [&](int r) {
+    return ctu::PrimitiveCells{at(q.density, r), at(q.velocity_x, r), at(q.velocity_y, r),
+                               at(q.pressure, r)};
+  };
+  auto x_conserved = [&](int r) {
+    return ctu::AxisConserved{at(u.density, r), at(u.momentum_x, r), at(u.momentum_y, r),
+                              at(u.energy, r)};
+  };
+  auto y_conserved = [&](int r) {
+    return ctu::AxisConserved{at(u.density, r), at(u.momentum_y, r), at(u.momentum_x, r),
+                              at(u.energy, r)};
+  };
+
+  // Fallbacks are counted once per face state, as if the grid were swept whole: a tile counts
+  // its own cells and faces, and the tiles on the grid's edges also the outermost ones.
+  const int cells_begin = tile.i_begin == 0 ? -1 : 0;
+  const int cells_end = tile.i_end == g.nx ? w + 1 : w;
+  const int x_faces_end = tile.i_end == g.nx ? w + 1 : w;
+  auto counts_row = [&](int r) {
+    return (r >= j0 && r < j1) || (r == -1 && j0 == 0) || (r == g.ny && j1 == g.ny);
+  };
+
+  // Step 4a along y and the MC slopes along y (for the fourth-order limiter) of row r.
+  auto prepare_row_along_y = [&](int r) {
+    if (flatten) {
+      ctu::flattening_1d_row(at(q.pressure, r), at(q.velocity_y, r), sy, fp, -1, w + 1,
+                             rows.flattening_y[TileRows::ring3(r)]);
+    }
+    if (fourth_order) {
+      ctu::mc_slope_row(cells(r), sy, -1, w + 1, rows.mc_y[TileRows::ring3(r)]);
+    }
+  };
+  if (!flatten) std::fill(rows.flattening - 1, rows.flattening + w + 1, 1.0);
+  prepare_row_along_y(j0 - 2);
+  prepare_row_along_y(j0 - 1);
+
+  for (int r = j0 - 1; r <= j1; ++r) {
+    const int now = TileRows::ring2(r), before = TileRows::ring2(r - 1);
+    prepare_row_along_y(r + 1);
+    // Step 4a: xi of row r.
+    if (flatten) {
+      ctu::flattening_1d_row(at(q.pressure, r), at(q.velocity_x, r), 1, fp, -2, w + 2,
+                             rows.flattening_x);
+      ctu::flattening_row(at(q.pressure, r), sy, rows.flattening_x,
+                          rows.flattening_y[TileRows::ring3(r - 1)],
+                          rows.flattening_y[TileRows::ring3(r)],
+                          rows.flattening_y[TileRows::ring3(r + 1)], -1, w + 1, rows.flattening);
+    }
+    // Steps 4b-5: slopes and tracing of row r, along x then along y.
+    ctu::TraceInputs along_x{x_cells(r), rows.flattening, {}, {}, dt / g.dx};
+    ctu::TraceInputs along_y{y_cells(r), rows.flattening, {}, {}, dt / g.dy};
+    if (fourth_order) {
+      const ctu::PrimitiveRows& mx = rows.mc_x;
+      ctu::mc_slope_row(cells(r), 1, -2, w + 2, mx);
+      const double* x_slopes[4] = {mx.density, mx.velocity_x, mx.velocity_y, mx.pressure};
+      const ctu::PrimitiveRows& below = rows.mc_y[TileRows::ring3(r - 1)];
+      const ctu::PrimitiveRows& above = rows.mc_y[TileRows::ring3(r + 1)];
+      const double* below_slopes[4] = {below.density, below.velocity_y, below.velocity_x,
+                                       below.pressure};
+      const double* above_slopes[4] = {above.density, above.velocity_y, above.velocity_x,
+                                       above.pressure};
+      for (int v = 0; v < 4; ++v) {
+        along_x.mc_minus[v] = x_slopes[v] - 1;
+        along_x.mc_plus[v] = x_slopes[v] + 1;
+        along_y.mc_minus[v] = below_slopes[v];
+        along_y.mc_plus[v] = above_slopes[v];
+      }
+    }
+    const int count_begin = counts_row(r) ? cells_begin : 0;
+    const int count_end = counts_row(r) ? cells_end : 0;
+    traced_fallbacks += ctu::trace_row(along_x, -1, w + 1, count_begin, count_end,
+                                       rows.left_x[now].shifted(1), rows.right_x[now]);
+    traced_fallbacks +=
+        ctu::trace_row(along_y, -1, w + 1, count_begin, count_end, rows.top[now], rows.bottom);
+    // Step 6: predictor fluxes of the x faces of row r.
+    riemann(rows.left_x[now], rows.right_x[now], 0, w + 1, gamma, rows.predictor_x[now]);
+    if (r < j0) continue;
+
+    // Step 6: predictor fluxes of the y faces below row r.
+    riemann(rows.top[before], rows.bottom, -1, w + 1, gamma, rows.predictor_y[now]);
+    // Steps 7-9 for the y faces below row r: transverse correction by the x predictor fluxes of
+    // the two rows, second solve, artificial viscosity.
+    const double dt_over_2dx = dt / (2.0 * g.dx), dt_over_2dy = dt / (2.0 * g.dy);
+    const int y_faces_end = r < j1 || j1 == g.ny ? w : 0;  // face row j1 belongs above
+    corrected_fallbacks += ctu::corrected_row(rows.top[before], rows.predictor_x[before],
+                                              rows.predictor_x[before].shifted(1), dt_over_2dx,
+                                              gas_, 0, w, 0, y_faces_end, rows.corrected_left);
+    corrected_fallbacks +=
+        ctu::corrected_row(rows.bottom, rows.predictor_x[now], rows.predictor_x[now].shifted(1),
+                           dt_over_2dx, gas_, 0, w, 0, y_faces_end, rows.corrected_right);
+    riemann(rows.corrected_left, rows.corrected_right, 0, w, gamma, rows.flux_y[now]);
+    if (viscosity > 0.0) {
+      ctu::corner_divergence_row(at(q.velocity_x, r), at(q.velocity_y, r), sy, g.dx, g.dy, 0, w + 1,
+                                 rows.corners[now]);
+      ctu::add_viscosity_row(rows.flux_y[now], rows.corners[now], rows.corners[now] + 1,
+                             y_conserved(r), sy, viscosity, g.dy, 0, w);
+    }
+    if (r == j0) continue;
+
+    // Steps 7-9 for the x faces of row r - 1, corrected by the y predictor fluxes below and
+    // above it, in the column of the cell each state was traced from.
+    const int s = r - 1;
+    corrected_fallbacks +=
+        ctu::corrected_row(rows.left_x[before], rows.predictor_y[before].shifted(-1),
+                           rows.predictor_y[now].shifted(-1), dt_over_2dy, gas_, 0, w + 1, 0,
+                           x_faces_end, rows.corrected_left);
+    corrected_fallbacks +=
+        ctu::corrected_row(rows.right_x[before], rows.predictor_y[before], rows.predictor_y[now],
+                           dt_over_2dy, gas_, 0, w + 1, 0, x_faces_end, rows.corrected_right);
+    riemann(rows.corrected_left, rows.corrected_right, 0, w + 1, gamma, rows.flux_x);
+    if (viscosity > 0.0) {
+      ctu::add_viscosity_row(rows.flux_x, rows.corners[before], rows.corners[now], x_conserved(s),
+                             1, viscosity, g.dx, 0, w + 1);
+    }
+    // Step 10: the conservative update of row r - 1.
+    const ctu::ConservedRow updated{at_mut(updated_.density, s), at_mut(updated_.momentum_x, s),
+                                    at_mut(updated_.momentum_y, s), at_mut(updated_.energy, s)};
+    ctu::update_row(x_conserved(s), updated, rows.flux_x, rows.flux_y[before], rows.flux_y[now],
+                    dt / g.dx, dt / g.dy, 0, w);
+  }
 }
 
 }  // namespace blast

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "eos/ideal_gas.hpp"
 #include "fvm/boundary.hpp"
@@ -14,22 +15,14 @@
 
 namespace blast {
 
+namespace ctu {
+struct TileRows;
+}
+
 /// Counters of the positivity fallbacks the scheme took (reported in the run log).
 struct FvmFallbackCounts {
-  std::int64_t traced_face_states = 0;     ///< traced state non-positive: used the cell value
+  std::int64_t traced_face_states = 0;      ///< traced state non-positive: used the cell value
   std::int64_t transverse_corrections = 0;  ///< corrected state non-positive: dropped correction
-};
-
-/// Primitive face states of one direction, in the face frame (normal, tangential velocity).
-struct FaceStates {
-  CellField density, normal_velocity, tangential_velocity, pressure;
-  void resize(std::size_t n);
-};
-
-/// Numerical fluxes through the faces of one direction, in Cartesian components.
-struct FaceFluxes {
-  CellField mass, momentum_x, momentum_y, energy;
-  void resize(std::size_t n);
 };
 
 class CtuSolver {
@@ -61,37 +54,27 @@ class CtuSolver {
                                                 const FvmParams& params);
 
  private:
-  struct Axis;  // one direction's view of the grid (offset between neighbours, velocities)
+  /// A rectangle of interior cells [i_begin, i_end) x [j_begin, j_end), swept as one piece.
+  struct Tile {
+    int i_begin, i_end, j_begin, j_end;
+  };
 
-  void compute_flattening();
-  void compute_slopes(const Axis& axis, FaceStates& slopes);
-  void trace(const Axis& axis, const FaceStates& slopes, double dt, FaceStates& left,
-             FaceStates& right);
-  void solve_predictor_fluxes(const Axis& axis, const FaceStates& left, const FaceStates& right,
-                              FaceFluxes& fluxes);
-  void compute_corner_divergence();
-  void solve_corrected_fluxes(const Axis& axis, double dt);
-  void apply_update(double dt);
+  /// Steps 4-10 on a tile: updated_ gets the new state of its cells; adds its fallbacks.
+  void sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows, std::int64_t& traced_fallbacks,
+                  std::int64_t& corrected_fallbacks);
 
   GridGeometry geometry_;
   BoundarySet boundaries_;
   IdealGas gas_;
   FvmParams params_;
-  RiemannFlux (*riemann_flux_)(const RiemannState&, const RiemannState&, double);
 
   ConservedFields conserved_;
   PrimitiveFields primitives_;
   FvmFallbackCounts fallbacks_;
 
-  // Scratch, reused every step. Face (i, j) of x is the face i - 1/2 of row j; face (i, j) of y
-  // is the face j - 1/2 of column i.
-  CellField flattening_;  ///< xi per cell (1 = no flattening); absent when flattening is off
-  CellField flattening_x_, flattening_y_;
-  FaceStates slopes_x_, slopes_y_;
-  FaceStates left_x_, right_x_, left_y_, right_y_;
-  FaceFluxes predictor_x_, predictor_y_;  ///< fluxes from the normal-only face states
-  FaceFluxes flux_x_, flux_y_;            ///< final fluxes
-  CellField corner_divergence_;           ///< div u at corner (i-1/2, j-1/2), for viscosity
+  // Scratch, reused every step (see ctu_solver.cpp, "Organisation").
+  ConservedFields updated_;  ///< step 10 writes here, then it is swapped with conserved_
+  std::vector<std::vector<double>> tile_rows_;  ///< per thread: storage of its ctu::TileRows
 };
 
 }  // namespace blast

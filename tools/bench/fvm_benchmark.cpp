@@ -83,12 +83,10 @@ void BM_CtuAdvance(benchmark::State& state) {
     cpu_seconds += process_cpu_seconds() - cpu_before;
   }
   const double zones = static_cast<double>(solver.geometry().nx) * solver.geometry().ny;
-  state.counters["zone_updates_per_s"] =
-      benchmark::Counter(zones * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
-  state.counters["zone_updates_per_s_per_thread"] =
-      benchmark::Counter(zones * static_cast<double>(state.iterations()) / threads,
-                         benchmark::Counter::kIsRate);
+  state.counters["zone_updates_per_s"] = benchmark::Counter(
+      zones * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["zone_updates_per_s_per_thread"] = benchmark::Counter(
+      zones * static_cast<double>(state.iterations()) / threads, benchmark::Counter::kIsRate);
   // Per second of CPU time actually used: the cost per core, whatever else the machine runs.
   state.counters["zone_updates_per_cpu_s"] =
       zones * static_cast<double>(state.iterations()) / cpu_seconds;
@@ -102,9 +100,10 @@ BENCHMARK(BM_CtuAdvance)
     ->Unit(benchmark::kMillisecond)
     // On a shared machine the fastest repetition is the least disturbed one: report it too
     // (for times the `min` row, for the rate counters the `max` row).
-    ->ComputeStatistics("min", [](const std::vector<double>& v) {
-      return *std::min_element(v.begin(), v.end());
-    })
+    ->ComputeStatistics("min",
+                        [](const std::vector<double>& v) {
+                          return *std::min_element(v.begin(), v.end());
+                        })
     ->ComputeStatistics("max", [](const std::vector<double>& v) {
       return *std::max_element(v.begin(), v.end());
     });

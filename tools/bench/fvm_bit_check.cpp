@@ -14,8 +14,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <random>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -127,6 +127,16 @@ std::vector<Case> cases() {
     right.state.velocity_y = 2.0 * 0.6;
     all.push_back({"near-vacuum-fallbacks", s});
   }
+  {  // wider than one tile (1024 columns): a blast on the edge between two column tiles
+    Scene s = charge(48, {520.0 / 48.0, 0.5}, 0.15, 100.0, 0.1, 0.01);
+    s.domain.x_max = 1040.0 / 48.0;
+    all.push_back({"two-column-tiles-blast", s});
+  }
+  {  // more ghost cells than the scheme needs
+    Scene s = all[all.size() - 2].scene;
+    s.fvm.ghost_cells = 5;
+    all.push_back({"near-vacuum-5-ghosts", s});
+  }
   return all;
 }
 
@@ -179,9 +189,7 @@ std::uint64_t fnv1a(const std::vector<double>& values) {
 /// Random face states for the HLLC check: every kind of face a sweep meets, and worse.
 RiemannState random_state(std::mt19937_64& rng, const RiemannState& other) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto log_uniform = [&](double lo, double hi) {
-    return lo * std::pow(hi / lo, unit(rng));
-  };
+  auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
   const double kind = unit(rng);
   if (kind < 0.1) return other;  // equal states
   if (kind < 0.4) {              // a small jump, the common case
@@ -274,8 +282,8 @@ int main(int argc, char** argv) {
     const std::vector<double> result = run_case(c);
     const std::uint64_t n = result.size();
     const std::size_t counters = 3;
-    std::printf("%-28s %6zu cells  steps %4.0f  fallbacks %4.0f %4.0f  hash %016llx", c.name.c_str(),
-                (n - counters) / 4, result[n - 3], result[n - 2], result[n - 1],
+    std::printf("%-28s %6zu cells  steps %4.0f  fallbacks %4.0f %4.0f  hash %016llx",
+                c.name.c_str(), (n - counters) / 4, result[n - 3], result[n - 2], result[n - 1],
                 static_cast<unsigned long long>(fnv1a(result)));
     if (write) {
       file.write(reinterpret_cast<const char*>(&n), sizeof n);
