@@ -6,12 +6,12 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "render_observer_factory.hpp"
 #include "hybrid/hybrid_simulation.hpp"
 #include "io/probe_writer.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
 #include "io/state_observer.hpp"
-#include "render_observer_factory.hpp"
 #include "resume.hpp"
 #include "run/fvm_simulation.hpp"
 #include "run/progress.hpp"
@@ -77,7 +77,7 @@ int run(const RunOptions& options) {
   }
   const std::filesystem::path root =
       options.output_root.empty() ? scene.output.directory : options.output_root;
-  if (options.plan_only) {
+  if (options.plan_only) try {
     auto simulation = make_simulation(scene);
     std::cout << "scene " << scene.name << " (" << scene.source_path << ")\n"
               << "method " << simulation->method_name() << ", end time "
@@ -87,6 +87,9 @@ int run(const RunOptions& options) {
     }
     std::cout << describe_outputs(scene, root / scene.name, make_time_control(scene));
     return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
   }
   try {
     const RunDirectory dir = RunDirectory::prepare(
