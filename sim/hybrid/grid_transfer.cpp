@@ -32,7 +32,19 @@ Primitive interpolate_primitive(const GridGeometry& g, const PrimitiveFields& q,
           interpolate(g, q.velocity_y, x, y), interpolate(g, q.pressure, x, y)};
 }
 
-Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p) {
+namespace {
+
+/// The interior index a stencil index lands on: wrapped across a periodic axis, folded back onto
+/// the edge cell otherwise.
+int interior_index(int index, int count, bool periodic) {
+  if (periodic) return (index % count + count) % count;
+  return std::clamp(index, 0, count - 1);
+}
+
+}  // namespace
+
+Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p,
+                          DepositWrap wrap) {
   const std::size_t cells = static_cast<std::size_t>(g.nx) * g.ny;
   Deposit d;
   for (auto* v : {&d.weight, &d.density, &d.velocity_x, &d.velocity_y, &d.pressure, &d.mass,
@@ -49,8 +61,8 @@ Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p) {
     for (int corner = 0; corner < 4; ++corner) {
       const double w = s.weight[static_cast<std::size_t>(corner)];
       if (w == 0.0) continue;
-      const int i = std::clamp(s.i + (corner & 1), 0, g.nx - 1);
-      const int j = std::clamp(s.j + (corner >> 1), 0, g.ny - 1);
+      const int i = interior_index(s.i + (corner & 1), g.nx, wrap.periodic_x);
+      const int j = interior_index(s.j + (corner >> 1), g.ny, wrap.periodic_y);
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
       d.weight[c] += w;
       d.density[c] += w * p.density[n];

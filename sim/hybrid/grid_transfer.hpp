@@ -54,9 +54,15 @@ struct DepositingParticles {
   const double* internal_energy = nullptr;  ///< specific e
 };
 
+/// Which axes wrap around (periodic boundaries) when weights fall outside the interior.
+struct DepositWrap {
+  bool periodic_x = false, periodic_y = false;
+};
+
 /// Sums over the particles, per interior cell, of the tent weights and weighted quantities.
-/// Weights that fall on ghost cells (particles within half a cell of the domain edge) are folded
-/// back onto the nearest interior cell, so nothing is lost.
+/// Weights that fall on ghost cells (particles within half a cell of the domain edge) go to the
+/// interior cell they stand for across a periodic side, and are folded back onto the edge cell
+/// otherwise, so nothing is lost (and a uniform lattice gives every cell the same weight).
 struct Deposit {
   std::vector<double> weight;  ///< sum_i w_ia, [ny][nx]
   // primitive_average: sum_i w_ia f_i
@@ -66,6 +72,7 @@ struct Deposit {
 };
 
 [[nodiscard]] Deposit deposit_particles(const GridGeometry& geometry,
-                                        const DepositingParticles& particles);
+                                        const DepositingParticles& particles,
+                                        DepositWrap wrap = {});
 
 }  // namespace blast::hybrid

@@ -31,10 +31,12 @@ hybrid::FlagCriteria flag_criteria(const Scene& scene) {
                                                              : hybrid::ThresholdMode::normalised;
   c.threshold = {p.density_threshold, p.velocity_threshold, p.velocity_threshold,
                  p.pressure_threshold};
-  // Normalised thresholds compare with the ambient gas where the local value is small.
+  // Normalised thresholds: density and pressure relative to their local value (a floor of
+  // 1e-6 of the ambient keeps near-vacuum finite); velocities relative to the larger of the
+  // local speed and the ambient sound speed, since a velocity can cross zero.
   const IdealGas gas{scene.gamma};
   const double sound = gas.sound_speed(scene.ambient.density, scene.ambient.pressure);
-  c.reference = {scene.ambient.density, sound, sound, scene.ambient.pressure};
+  c.reference = {1e-6 * scene.ambient.density, sound, sound, 1e-6 * scene.ambient.pressure};
   return c;
 }
 
@@ -69,7 +71,9 @@ HybridSimulation::HybridSimulation(const Scene& scene)
            coarse_params(scene)),
       params_(scene.hybrid),
       criteria_(flag_criteria(scene)),
-      spacing_(scene.domain.cell_size / scene.hybrid.beta) {
+      spacing_(scene.domain.cell_size / scene.hybrid.beta),
+      deposit_wrap_{scene.domain.boundary[0] == BoundaryKind::periodic,
+                    scene.domain.boundary[2] == BoundaryKind::periodic} {
   set_initial_conditions(scene, fvm_.geometry(), fvm_.conserved());
   fvm_.update_primitives();
   // The SPH region of the initial state, filled with particles that carry the scene's own
@@ -86,13 +90,14 @@ HybridSimulation::HybridSimulation(const Scene& scene)
         append_particle(particles, next_id_++, site[0], site[1], q, q.density * spacing_ * spacing_,
                         scene.gamma, cell == kCellActive ? kActive : kBoundary,
                         scene.sph.kernel_factor * spacing_);
+        if (cell == kCellActive) ++counters_.injected;
       }
     }
   }
-  counters_.injected = static_cast<long>(particles.size());
   if (particles.size() > 0) {
     sph_ = std::make_unique<sph::GsphSolver>(std::move(particles), sph_box(scene),
                                              IdealGas{scene.gamma}, scene.sph);
+    sph_->set_frozen_drift(true);
   }
   counters_.peak_particles = particle_count();
 }
@@ -118,7 +123,13 @@ double HybridSimulation::stable_time_step() {
   return fvm_.cfl_time_step();
 }
 
-// Step 4 and 5: remove, retag, inject, and set the frozen boundary particles from the grid.
+// Steps 4 and 5. Active particles stay where they are; the boundary ring is laid anew on the
+// lattice every FVM step with the FVM state (Eq. 23). During the sub-steps the boundary
+// particles drift with their frozen velocity (GsphSolver::set_frozen_drift), so the ring follows
+// the active particles it supports: without it, the gas flowing through the SPH region opens a
+// gap on the upstream side that grows every step (a density deficit seen in hybrid Sod). A
+// boundary particle that drifted into an active cell is inflow from the FVM and joins the active
+// particles; particles now in boundary or FVM-only cells go.
 void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_region) {
   const GridGeometry& g = fvm_.geometry();
   const PrimitiveFields& q = fvm_.primitives();
@@ -126,50 +137,45 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
   sph::ParticleArrays fresh;
   sph::ParticleArrays& p = sph_ ? sph_->edit_particles() : fresh;
 
-  // Remove particles outside the SPH region; note which cells still hold particles.
   std::vector<char> keep(p.size(), 0);
   std::vector<char> occupied(new_region.size(), 0);
-  std::size_t kept = 0;
+  long left_sph = 0;
   for (std::size_t n = 0; n < p.size(); ++n) {
     const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
-    if (cell < 0 || new_region[static_cast<std::size_t>(cell)] == kCellFvm) continue;
+    const bool in_active = cell >= 0 && new_region[static_cast<std::size_t>(cell)] == kCellActive;
+    if (!in_active) {
+      if (p.region[n] != kBoundary) ++left_sph;
+      continue;
+    }
     keep[n] = 1;
-    ++kept;
     occupied[static_cast<std::size_t>(cell)] = 1;
-    p.region[n] = new_region[static_cast<std::size_t>(cell)] == kCellActive ? kActive : kBoundary;
+    if (p.region[n] == kBoundary) ++counters_.inflow;
+    p.region[n] = kActive;
   }
-  counters_.removed += static_cast<long>(p.size() - kept);
-  p.compact(keep, kept);
+  counters_.removed += left_sph;
+  p.compact(keep, p.size());
 
-  // Inject into cells that just joined the SPH region and hold no particle (a cell that is
-  // re-entered by particles drifting in is not filled twice).
+  // New particles on the lattice: the whole boundary ring, and every active cell without a
+  // particle (one that just joined the SPH region; a cell re-entered by particles drifting in
+  // is not filled twice).
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
-      if (new_region[c] == kCellFvm || region_[c] != kCellFvm || occupied[c]) continue;
+      const bool boundary = new_region[c] == static_cast<std::int8_t>(CellRegion::sph_boundary);
+      if (!boundary && !(new_region[c] == kCellActive && !occupied[c])) continue;
       for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
         const Primitive s = hybrid::interpolate_primitive(g, q, site[0], site[1]);
         append_particle(p, next_id_++, site[0], site[1], s, s.density * spacing_ * spacing_, gamma,
-                        new_region[c] == kCellActive ? kInjected : kBoundary,
-                        scene_.sph.kernel_factor * spacing_);
-        ++counters_.injected;
+                        boundary ? kBoundary : kInjected, scene_.sph.kernel_factor * spacing_);
+        if (!boundary) ++counters_.injected;
       }
     }
-  }
-
-  // Frozen boundary particles take the new FVM state (Eq. 23); m = rho dx_SPH^2.
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (p.region[n] != kBoundary) continue;
-    const Primitive s = hybrid::interpolate_primitive(g, q, p.x[n], p.y[n]);
-    p.vx[n] = s.velocity_x;
-    p.vy[n] = s.velocity_y;
-    p.mass[n] = s.density * spacing_ * spacing_;
-    p.energy[n] = s.pressure / ((gamma - 1.0) * s.density);
   }
 
   if (!sph_ && p.size() > 0) {
     sph_ = std::make_unique<sph::GsphSolver>(std::move(fresh), sph_box(scene_), IdealGas{gamma},
                                              scene_.sph);
+    sph_->set_frozen_drift(true);
   } else if (sph_ && p.size() > 0) {
     sph_->refresh();
   }
@@ -218,7 +224,8 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
   }
   const hybrid::Deposit d =
       hybrid::deposit_particles(g, {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
-                                    pr.data(), m.data(), e.data()});
+                                    pr.data(), m.data(), e.data()},
+                                   deposit_wrap_);
 
   ConservedFields& u = fvm_.conserved();
   // A cell takes the particles' values where their tent weights cover it (a full lattice gives
@@ -373,6 +380,7 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
       {"hybrid particles at most", static_cast<double>(counters_.peak_particles)},
       {"hybrid particles injected", static_cast<double>(counters_.injected)},
       {"hybrid particles removed", static_cast<double>(counters_.removed)},
+      {"hybrid boundary particles that flowed in", static_cast<double>(counters_.inflow)},
       {"hybrid SPH sub-steps", static_cast<double>(counters_.sub_steps)},
       {"hybrid largest mass correction (conservative deposit)", counters_.largest_mass_correction},
       {"hybrid largest energy correction (conservative deposit)",

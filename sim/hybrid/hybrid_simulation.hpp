@@ -5,9 +5,11 @@
 //   2. cells whose gradients exceed the thresholds are flagged (flagging.hpp);
 //   3. flagged cells grown by active_width are SPH-active, the next boundary_width cells SPH
 //      boundary (coupling_regions.hpp);
-//   4. cells that just became SPH and hold no particle get beta x beta particles on the lattice
-//      (injection_map.hpp); particles in cells that left the SPH region are removed;
-//   5. boundary particles take the FVM state by bilinear interpolation (Eq. 23) and are frozen;
+//   4. cells that just became SPH-active and hold no particle get beta x beta particles on the
+//      lattice (injection_map.hpp); particles outside the active cells are removed;
+//   5. the boundary ring is laid on the lattice with the FVM state by bilinear interpolation
+//      (Eq. 23); its particles are frozen (they drift with their velocity, see
+//      update_particles());
 //   6. SPH sub-cycles with its own CFL step until it reaches the FVM time (last step clipped);
 //   7. the particles give their state back to the SPH-active cells (Eq. 24, or conservatively);
 //   8. the cells' conserved variables are the new state; ghost cells are refilled next step.
@@ -19,6 +21,7 @@
 
 #include "fvm/ctu_solver.hpp"
 #include "hybrid/flagging.hpp"
+#include "hybrid/grid_transfer.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 #include "sph/gsph_solver.hpp"
@@ -27,7 +30,8 @@ namespace blast {
 
 struct HybridCounters {
   long injected = 0;   ///< particles injected in all
-  long removed = 0;    ///< particles removed in all
+  long removed = 0;    ///< active particles removed in all (left the SPH region)
+  long inflow = 0;     ///< boundary particles that drifted into active cells and joined them
   long sub_steps = 0;  ///< SPH steps in all
   long fvm_steps = 0;
   std::size_t peak_particles = 0;
@@ -72,6 +76,7 @@ class HybridSimulation final : public Simulation {
   HybridParams params_;
   hybrid::FlagCriteria criteria_;
   double spacing_;
+  hybrid::DepositWrap deposit_wrap_;
   std::vector<std::int8_t> region_;       ///< CellRegion per interior cell, [ny][nx]
   std::unique_ptr<sph::GsphSolver> sph_;  ///< absent until the first particle exists
   std::int64_t next_id_ = 0;

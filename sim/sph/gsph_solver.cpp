@@ -111,7 +111,12 @@ void GsphSolver::integrate(double dt) {
 #pragma omp parallel for schedule(static) if (count >= kParallelSimpleLoops)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    if (p.region[i] == kFrozen) continue;
+    if (p.region[i] == kFrozen) {
+      // The hybrid's boundary layer moves with its (frozen) FVM velocity, so that it follows
+      // the active particles it supports instead of opening a gap upstream of them.
+      if (drift_frozen_) p.x[i] += dt * p.vx[i], p.y[i] += dt * p.vy[i];
+      continue;
+    }
     const double half_vx = p.vx[i] + 0.5 * dt * p.ax[i];
     const double half_vy = p.vy[i] + 0.5 * dt * p.ay[i];
     p.vx[i] += dt * p.ax[i];
@@ -127,7 +132,7 @@ void GsphSolver::apply_walls() {
   std::vector<char> keep(real_, 1);
   bool removed = false;
   for (std::size_t i = 0; i < real_; ++i) {
-    if (p.region[i] == kFrozen) continue;
+    if (p.region[i] == kFrozen && !drift_frozen_) continue;
     for (int axis = 0; axis < 2; ++axis) {
       double& c = axis == 0 ? p.x[i] : p.y[i];
       double& v = axis == 0 ? p.vx[i] : p.vy[i];

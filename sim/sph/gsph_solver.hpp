@@ -14,7 +14,8 @@
 //   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
 //   6. ghosts; pilot density with 2h and h = eta (m / rho~)^(1/2); neighbour lists; summation
 //      density; EOS (density.hpp).
-// Frozen boundary particles hold position, velocity, density, pressure, energy and h.
+// Frozen boundary particles hold position, velocity, density, pressure, energy and h; with
+// set_frozen_drift(true) (the hybrid's boundary layer) they move with their frozen velocity.
 #pragma once
 
 #include <cstddef>
@@ -72,6 +73,8 @@ class GsphSolver {
   [[nodiscard]] const SolverCounters& counters() const { return counters_; }
   [[nodiscard]] const StageTimes& stage_times() const { return times_; }
   [[nodiscard]] double kernel_support() const;
+  /// Frozen particles move with their own (frozen) velocity during steps; off by default.
+  void set_frozen_drift(bool drift) { drift_frozen_ = drift; }
 
  private:
   template <class Kernel>
@@ -95,6 +98,7 @@ class GsphSolver {
   ForceLoop forces_;
   SolverCounters counters_;
   StageTimes times_;
+  bool drift_frozen_ = false;
 };
 
 }  // namespace blast::sph
