@@ -36,10 +36,22 @@ std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& flags, int nx,
   return both;
 }
 
+std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& set, int nx, int ny, int width) {
+  if (width <= 0) return set;
+  std::vector<std::uint8_t> complement(set.size());
+  for (std::size_t k = 0; k < set.size(); ++k) complement[k] = set[k] ? 0 : 1;
+  std::vector<std::uint8_t> grown = dilate(complement, nx, ny, width);
+  for (std::size_t k = 0; k < set.size(); ++k) grown[k] = grown[k] ? 0 : 1;
+  return grown;
+}
+
 std::vector<std::int8_t> coupling_regions(const std::vector<std::uint8_t>& flags, int nx, int ny,
-                                          int active_width, int boundary_width) {
-  const std::vector<std::uint8_t> active = dilate(flags, nx, ny, active_width);
-  const std::vector<std::uint8_t> sph = dilate(flags, nx, ny, active_width + boundary_width);
+                                          int active_width, int boundary_width, int gap_fill) {
+  // Closing (dilation then erosion by gap_fill) fills the gaps of up to 2 gap_fill cells
+  // between active patches, so that no ring of frozen particles appears inside the SPH region.
+  const std::vector<std::uint8_t> active =
+      erode(dilate(dilate(flags, nx, ny, active_width), nx, ny, gap_fill), nx, ny, gap_fill);
+  const std::vector<std::uint8_t> sph = dilate(active, nx, ny, boundary_width);
   std::vector<std::int8_t> region(flags.size());
   for (std::size_t k = 0; k < flags.size(); ++k) {
     region[k] = static_cast<std::int8_t>(active[k] ? CellRegion::sph_active

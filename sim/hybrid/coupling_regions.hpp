@@ -17,9 +17,16 @@ namespace blast::hybrid {
 [[nodiscard]] std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& flags, int nx,
                                                int ny, int width);
 
-/// CellRegion per cell (0 FVM only, 1 SPH boundary, 2 SPH active), row-major [ny][nx].
+/// The cells of `set` whose whole (2 width + 1)^2 square lies in `set`; outside the grid counts
+/// as inside the set (a region touching the domain edge is not eaten from that side).
+[[nodiscard]] std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& set, int nx, int ny,
+                                              int width);
+
+/// CellRegion per cell (0 FVM only, 1 SPH boundary, 2 SPH active), row-major [ny][nx]: active
+/// within active_width of a flag, gaps of up to 2 gap_fill cells between active cells closed,
+/// then boundary_width cells of boundary around the active set.
 [[nodiscard]] std::vector<std::int8_t> coupling_regions(const std::vector<std::uint8_t>& flags,
                                                         int nx, int ny, int active_width,
-                                                        int boundary_width);
+                                                        int boundary_width, int gap_fill = 0);
 
 }  // namespace blast::hybrid

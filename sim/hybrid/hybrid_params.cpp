@@ -16,19 +16,23 @@ const SectionSpec& hybrid_section() {
       {integer_param("beta", "4", "-", "FVM cell size / particle spacing (paper: 4)",
                      in_range({1.0, true}, {64.0, true})),
        string_param("threshold_mode", "\"normalised\"",
-                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref from the ambient gas); "
+                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: 1e-6 of the ambient density and pressure, the ambient sound speed for velocities); "
                     "absolute: |grad q| (the paper's code)",
                     {"normalised", "absolute"}),
-       real_param("density_threshold", "0.5", "-", "flag where the density gradient exceeds this"),
-       real_param("velocity_threshold", "0.5", "-",
+       real_param("density_threshold", "0.05", "-", "flag where the density gradient exceeds this"),
+       real_param("velocity_threshold", "0.05", "-",
                   "flag where a velocity gradient exceeds this (normalised by the ambient sound "
                   "speed)"),
-       real_param("pressure_threshold", "0.5", "-",
+       real_param("pressure_threshold", "0.05", "-",
                   "flag where the pressure gradient exceeds this"),
        integer_param("active_width", "2", "cells", "active SPH cells around the flagged cells",
                      at_least(0.0)),
        integer_param("boundary_width", "2", "cells",
                      "frozen boundary-particle cells around the active ones", at_least(1.0)),
+       integer_param("gap_fill", "4", "cells",
+                     "close gaps of up to 2 gap_fill cells between active cells (a frozen ring "
+                     "inside the SPH region disturbs it); 0 as the paper's code",
+                     at_least(0.0)),
        string_param("deposit", "\"conservative\"",
                     "particles -> cells: conservative (mass, momentum, energy; matched to the "
                     "FVM budget) or primitive-average (the paper's Eq. 24)",
@@ -51,6 +55,7 @@ HybridParams read_hybrid_params(SectionReader& in) {
   p.pressure_threshold = in.real("pressure_threshold");
   p.active_width = in.small_integer("active_width");
   p.boundary_width = in.small_integer("boundary_width");
+  p.gap_fill = in.small_integer("gap_fill");
   p.deposit = in.string("deposit") == "primitive-average" ? HybridDeposit::primitive_average
                                                           : HybridDeposit::conservative;
   return p;
@@ -65,6 +70,7 @@ void write_hybrid_params(const HybridParams& p, SectionWriter& out) {
   out.real("pressure_threshold", p.pressure_threshold);
   out.integer("active_width", p.active_width);
   out.integer("boundary_width", p.boundary_width);
+  out.integer("gap_fill", p.gap_fill);
   out.string("deposit", hybrid_deposit_name(p.deposit));
 }
 

@@ -27,11 +27,12 @@ struct HybridParams {
   int beta = 4;  ///< FVM cell size / particle spacing
   HybridThresholdMode threshold_mode = HybridThresholdMode::normalised;
   /// Thresholds on density, velocity (both components) and pressure gradients; <= 0 is off.
-  double density_threshold = 0.5;
-  double velocity_threshold = 0.5;
-  double pressure_threshold = 0.5;
+  double density_threshold = 0.05;
+  double velocity_threshold = 0.05;
+  double pressure_threshold = 0.05;
   int active_width = 2;    ///< cells of active SPH around the flagged ones
   int boundary_width = 2;  ///< cells of frozen boundary particles around the active ones
+  int gap_fill = 4;        ///< gaps of up to 2 gap_fill cells between active cells are closed
   HybridDeposit deposit = HybridDeposit::conservative;
   friend bool operator==(const HybridParams&, const HybridParams&) = default;
 };

@@ -63,6 +63,27 @@ void append_particle(sph::ParticleArrays& p, std::int64_t id, double x, double y
   p.h[n] = smoothing_length;
 }
 
+/// The particles [first, end) laid in one cell take its exact content: their masses are scaled
+/// to the cell's mass and their internal energies to its total energy, keeping the shape of the
+/// interpolated (Eq. 23) profile. Bilinear values at the sites do not average to the cell value
+/// where the field is curved (at a shock), and the difference would be mass created or lost by
+/// the coupling.
+void match_cell_content(sph::ParticleArrays& p, std::size_t first, const ConservedFields& u,
+                        std::size_t cell, double cell_area) {
+  double mass = 0.0, kinetic = 0.0, internal = 0.0;
+  for (std::size_t n = first; n < p.size(); ++n) mass += p.mass[n];
+  if (!(mass > 0.0)) return;
+  const double mass_factor = u.density[cell] * cell_area / mass;
+  for (std::size_t n = first; n < p.size(); ++n) {
+    p.mass[n] *= mass_factor;
+    kinetic += 0.5 * p.mass[n] * (p.vx[n] * p.vx[n] + p.vy[n] * p.vy[n]);
+    internal += p.mass[n] * p.energy[n];
+  }
+  const double energy_factor = (u.energy[cell] * cell_area - kinetic) / internal;
+  if (!(energy_factor > 0.0)) return;  // a cell of (nearly) pure kinetic energy: keep the shape
+  for (std::size_t n = first; n < p.size(); ++n) p.energy[n] *= energy_factor;
+}
+
 }  // namespace
 
 HybridSimulation::HybridSimulation(const Scene& scene)
@@ -77,20 +98,41 @@ HybridSimulation::HybridSimulation(const Scene& scene)
   set_initial_conditions(scene, fvm_.geometry(), fvm_.conserved());
   fvm_.update_primitives();
   // The SPH region of the initial state, filled with particles that carry the scene's own
-  // initial state at their lattice sites (not the coarse cells' averages).
+  // initial state on the particle lattice (not the coarse cells' averages): the lattice squares
+  // are the cells of a grid of the particle spacing, filled as FVM cells are (area-weighted
+  // where a charge's edge cuts them), as the stand-alone SPH lattice is. Point values would
+  // put the charge's full pressure ratio (2e8 for 1 kt) between two neighbours.
   region_ = current_regions();
   const GridGeometry& g = fvm_.geometry();
+  GridGeometry fine;
+  fine.nx = g.nx * params_.beta;
+  fine.ny = g.ny * params_.beta;
+  fine.ghost_cells = 0;
+  fine.x_min = g.x_min;
+  fine.y_min = g.y_min;
+  fine.dx = fine.dy = spacing_;
+  ConservedFields lattice;
+  lattice.resize(fine.size());
+  set_initial_conditions(scene, fine, lattice);
+  const IdealGas gas{scene.gamma};
   sph::ParticleArrays particles;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::int8_t cell = region_[static_cast<std::size_t>(j) * g.nx + i];
       if (cell == kCellFvm) continue;
-      for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
-        const Primitive q = state_at(scene, site[0], site[1]);
-        append_particle(particles, next_id_++, site[0], site[1], q, q.density * spacing_ * spacing_,
-                        scene.gamma, cell == kCellActive ? kActive : kBoundary,
-                        scene.sph.kernel_factor * spacing_);
-        if (cell == kCellActive) ++counters_.injected;
+      const auto sites = hybrid::cell_sites(g, i, j, params_.beta);
+      for (int b = 0; b < params_.beta; ++b) {
+        for (int a = 0; a < params_.beta; ++a) {
+          const auto& site = sites[static_cast<std::size_t>(b * params_.beta + a)];
+          const std::size_t k = fine.index(i * params_.beta + a, j * params_.beta + b);
+          const Primitive q = gas.to_primitive({lattice.density[k], lattice.momentum_x[k],
+                                                lattice.momentum_y[k], lattice.energy[k]});
+          append_particle(particles, next_id_++, site[0], site[1], q,
+                          q.density * spacing_ * spacing_, scene.gamma,
+                          cell == kCellActive ? kActive : kBoundary,
+                          scene.sph.kernel_factor * spacing_);
+          if (cell == kCellActive) ++counters_.injected;
+        }
       }
     }
   }
@@ -115,7 +157,8 @@ const sph::ParticleArrays* HybridSimulation::particle_arrays() const {
 std::vector<std::int8_t> HybridSimulation::current_regions() const {
   const GridGeometry& g = fvm_.geometry();
   return hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
-                                  params_.active_width, params_.boundary_width);
+                                  params_.active_width, params_.boundary_width,
+                                  params_.gap_fill);
 }
 
 double HybridSimulation::stable_time_step() {
@@ -142,7 +185,12 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
   long left_sph = 0;
   for (std::size_t n = 0; n < p.size(); ++n) {
     const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
-    const bool in_active = cell >= 0 && new_region[static_cast<std::size_t>(cell)] == kCellActive;
+    // Only cells that were active and stay active keep particles: a cell that just became
+    // active gets a fresh lattice with its whole content below, even if a few ring particles
+    // drifted into it (it would otherwise stay nearly empty).
+    const bool in_active = cell >= 0 &&
+                           new_region[static_cast<std::size_t>(cell)] == kCellActive &&
+                           region_[static_cast<std::size_t>(cell)] == kCellActive;
     if (!in_active) {
       if (p.region[n] != kBoundary) ++left_sph;
       continue;
@@ -156,18 +204,21 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
   p.compact(keep, p.size());
 
   // New particles on the lattice: the whole boundary ring, and every active cell without a
-  // particle (one that just joined the SPH region; a cell re-entered by particles drifting in
-  // is not filled twice).
+  // particle (one that just joined the SPH region, or an active cell the gas emptied).
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
       const bool boundary = new_region[c] == static_cast<std::int8_t>(CellRegion::sph_boundary);
       if (!boundary && !(new_region[c] == kCellActive && !occupied[c])) continue;
+      const std::size_t first = p.size();
       for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
         const Primitive s = hybrid::interpolate_primitive(g, q, site[0], site[1]);
         append_particle(p, next_id_++, site[0], site[1], s, s.density * spacing_ * spacing_, gamma,
                         boundary ? kBoundary : kInjected, scene_.sph.kernel_factor * spacing_);
         if (!boundary) ++counters_.injected;
+      }
+      if (params_.deposit == HybridDeposit::conservative) {
+        match_cell_content(p, first, fvm_.conserved(), g.index(i, j), g.cell_area());
       }
     }
   }
@@ -296,6 +347,23 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
         u.density[k];
     u.energy[k] = cell_kinetic + energy_factor * (u.energy[k] - cell_kinetic);
   }
+  correct_active_particles(mass_factor, shift_x, shift_y, energy_factor);
+}
+
+// The same budget correction on the active particles: without it SPH keeps its own totals, the
+// grid is corrected again every step and the two drift apart (measured in hybrid Sod: the mass
+// correction grew 0.03% a step, to 4% by t = 0.1).
+void HybridSimulation::correct_active_particles(double mass_factor, double shift_x, double shift_y,
+                                                double energy_factor) {
+  sph::ParticleArrays& p = sph_->edit_particles();
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    if (p.region[n] == kBoundary) continue;
+    p.mass[n] *= mass_factor;
+    p.vx[n] += shift_x;
+    p.vy[n] += shift_y;
+    p.energy[n] *= energy_factor;
+  }
+  sph_->refresh();
 }
 
 void HybridSimulation::advance(double dt) {
@@ -368,7 +436,7 @@ std::vector<PlanItem> HybridSimulation::plan() const {
            << " thresholds (rho " << params_.density_threshold << ", v "
            << params_.velocity_threshold << ", p " << params_.pressure_threshold
            << "), active width " << params_.active_width << ", boundary width "
-           << params_.boundary_width << ", deposit " << hybrid_deposit_name(params_.deposit);
+           << params_.boundary_width << ", gap fill " << params_.gap_fill << ", deposit " << hybrid_deposit_name(params_.deposit);
   return {{"hybrid grid", grid.str()},
           {"hybrid particles", sph.str()},
           {"hybrid coupling", coupling.str()}};

@@ -70,6 +70,8 @@ class HybridSimulation final : public Simulation {
   void update_particles(const std::vector<std::int8_t>& new_region);
   void sub_cycle(double dt);
   void deposit(const std::vector<std::int8_t>& region);
+  void correct_active_particles(double mass_factor, double shift_x, double shift_y,
+                                double energy_factor);
 
   Scene scene_;
   CtuSolver fvm_;
