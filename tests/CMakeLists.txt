@@ -14,7 +14,7 @@ function(blast_add_test name label)
   catch_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
-foreach(room riemann scene fvm run reference sph hybrid io render stability tools)
+foreach(room riemann scene fvm run timestep domain reference sph hybrid io render stability tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "domain/symmetry.hpp"
+
 namespace blast {
 namespace {
 
@@ -75,14 +77,16 @@ Primitive ambient_state(const Scene& scene) {
 }  // namespace
 
 GridGeometry make_geometry(const Scene& scene) {
+  const Domain d = simulated_domain(scene.domain);
   GridGeometry g;
-  g.nx = scene.domain.cells_x();
-  g.ny = scene.domain.cells_y();
+  g.nx = d.cells_x();
+  g.ny = d.cells_y();
   g.ghost_cells = scene.fvm.ghost_cells;
-  g.x_min = scene.domain.x_min;
-  g.y_min = scene.domain.y_min;
-  g.dx = (scene.domain.x_max - scene.domain.x_min) / g.nx;
-  g.dy = (scene.domain.y_max - scene.domain.y_min) / g.ny;
+  g.x_min = d.x_min;
+  g.y_min = d.y_min;
+  // The full domain's cell size (a quadrant's extent over its cells could differ in the last bit).
+  g.dx = (scene.domain.x_max - scene.domain.x_min) / scene.domain.cells_x();
+  g.dy = (scene.domain.y_max - scene.domain.y_min) / scene.domain.cells_y();
   return g;
 }
 
@@ -165,6 +169,9 @@ void set_initial_conditions(const Scene& scene, const GridGeometry& g, Conserved
       for (std::size_t r = 0; r < states; ++r) covered[r] += f[r] * g.cell_area();
     }
   }
+  // On a quadrant (domain/symmetry.hpp) a region covers a quarter of its area in the full
+  // domain; its energy is the full domain's, so that the quadrant's cells are the full domain's.
+  for (double& area : covered) area *= symmetry_copies(scene.domain);
 
   // 2. The conserved state of the ambient gas and of each region.
   std::vector<Conserved> state(states);

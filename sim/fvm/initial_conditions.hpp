@@ -10,7 +10,8 @@
 
 namespace blast {
 
-/// The grid of a scene's domain with the solver's ghost cells.
+/// The grid of a scene's simulated domain (the quadrant with [domain] symmetry = "quadrant",
+/// domain/symmetry.hpp) with the solver's ghost cells.
 [[nodiscard]] GridGeometry make_geometry(const Scene& scene);
 
 /// The gas state of a region (its pressure computed from `energy` when given).
@@ -24,7 +25,8 @@ namespace blast {
 
 /// Fills the interior cells of `fields` with the scene's initial state (ghosts are left alone).
 /// A region given by its `energy` gets the pressure that puts exactly that internal energy into
-/// the area it covers on this grid (plus the kinetic energy of its velocity, if any).
+/// the area it covers on this grid (plus the kinetic energy of its velocity, if any); on a
+/// quadrant, into four times the area it covers there (the full domain's).
 void set_initial_conditions(const Scene& scene, const GridGeometry& geometry,
                             ConservedFields& fields);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "domain/symmetry.hpp"
 #include "fvm/health_check.hpp"
 #include "fvm/initial_conditions.hpp"
 #include "hybrid/coupling_regions.hpp"
@@ -65,7 +66,7 @@ void append_particle(sph::ParticleArrays& p, std::int64_t id, double x, double y
 
 HybridSimulation::HybridSimulation(const Scene& scene)
     : scene_(scene),
-      fvm_(make_geometry(scene), scene.domain.boundary, IdealGas{scene.gamma},
+      fvm_(make_geometry(scene), simulated_domain(scene.domain).boundary, IdealGas{scene.gamma},
            coarse_params(scene)),
       params_(scene.hybrid),
       criteria_(flag_criteria(scene)),

@@ -50,10 +50,23 @@ std::string RunLog::header(const RunView& view) const {
   out << "observers   ";
   for (const auto& n : observer_names_) out << " " << n;
   out << "\n";
+  const auto& events = view.simulation.events();
+  if (!events.empty()) {
+    out << "events\n";
+    for (const auto& e : events) out << "  " << e << "\n";
+  }
   return out.str();
 }
 
 void RunLog::on_start(const RunView& view) {
+  events_logged_ = view.simulation.events().size();
+  write_file_atomically(path_, header(view) + "status       running\n");
+}
+
+void RunLog::on_step(const RunView& view) {
+  // Events are rare (a growing domain grows a dozen times in a run): rewrite the log for each.
+  if (view.simulation.events().size() == events_logged_) return;
+  events_logged_ = view.simulation.events().size();
   write_file_atomically(path_, header(view) + "status       running\n");
 }
 

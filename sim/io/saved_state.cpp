@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "domain/symmetry.hpp"
 #include "fvm/boundary.hpp"
 #include "run/fvm_simulation.hpp"
 
@@ -33,7 +34,10 @@ SavedState::SavedState(LoadedState state, const Domain& domain, int ghost_cells)
                   to->data() + geometry_.index(0, j));
     }
   }
-  if (geometry_.ghost_cells > 0) fill_ghost_cells(geometry_, domain.boundary, conserved_);
+  // The simulated domain's boundaries: a quadrant's inner sides are mirror walls.
+  if (geometry_.ghost_cells > 0) {
+    fill_ghost_cells(geometry_, simulated_domain(domain).boundary, conserved_);
+  }
 }
 
 std::string SavedState::method_name() const {

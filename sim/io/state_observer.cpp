@@ -46,6 +46,8 @@ bool StateObserver::wanted(const RunView& view) const {
   const auto at = std::find(times.begin(), times.end(), view.time);
   // Not an output time: the start or an interruption, always written.
   if (at == times.end()) return true;
+  // The listed output times (the paper's lineout times) are wanted whatever the thinning.
+  if (schedule_.listed(view.time)) return true;
   const long number = static_cast<long>(at - times.begin()) + 1;
   return number % controls_.every_outputs == 0;
 }

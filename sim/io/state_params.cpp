@@ -19,8 +19,8 @@ const SectionSpec& states_section() {
                      in_range({0.0, true}, {9.0, true})),
        boolean_param("primitives", "false", "also write velocity_x, velocity_y and pressure"),
        integer_param("every_outputs", "1", "-",
-                     "a state at every n-th output time; the first, the last and an "
-                     "interrupted run's are always written",
+                     "a state at every n-th output time; the first, the last, those at the "
+                     "[output] times and an interrupted run's are always written",
                      at_least(1.0)),
        real_param("wall_interval", k_unset, "time [s]",
                   "also a restart state whenever this much wall-clock time has passed since the "

@@ -12,7 +12,7 @@ namespace blast {
 
 TimeControl make_time_control(const Scene& scene) {
   return TimeControl(scene.time, scene.fvm.first_step_factor, scene.fvm.max_dt_growth,
-                     OutputSchedule(scene.output, scene.time.end_time));
+                     OutputSchedule(scene.output, scene.time.end_time), scene.timestep);
 }
 
 namespace {

@@ -101,6 +101,12 @@ class Simulation {
   [[nodiscard]] virtual std::vector<PlanItem> plan() const = 0;
   /// Method-specific counters for the log (e.g. positivity fallbacks), as "name value" lines.
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> counters() const = 0;
+  /// What happened to the method's set-up since the run began (e.g. "domain grown to ..."), one
+  /// line each, oldest first; the run log writes them.
+  [[nodiscard]] virtual const std::vector<std::string>& events() const {
+    static const std::vector<std::string> none;
+    return none;
+  }
   /// Replaces the state by a saved one (restart), so that the next steps are the ones the saved
   /// run would have taken. Throws std::runtime_error when the snapshot does not fit the method.
   virtual void restore(const StateSnapshot&) {

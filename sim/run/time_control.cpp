@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "timestep/timestep_schedule.hpp"
+
 namespace blast {
 
 std::string to_string(StepLimit limit) {
@@ -11,6 +13,7 @@ std::string to_string(StepLimit limit) {
     case StepLimit::stable: return "cfl";
     case StepLimit::first_step: return "first-step";
     case StepLimit::growth: return "growth-cap";
+    case StepLimit::schedule: return "eq25-cap";
     case StepLimit::output_time: return "output-time";
     case StepLimit::end_time: return "end-time";
     case StepLimit::fixed: return "fixed";
@@ -40,6 +43,20 @@ OutputSchedule::OutputSchedule(const OutputControls& output, double end_time) {
   }
   times_ = merged;
   if (times_.back() != end_time) times_.back() = end_time;
+  // The listed times as they appear in times_ (a listed time merged with a nearby interval
+  // time is the merged value), so that listed() can compare exactly with a run's time.
+  for (double t : output.times) {
+    if (!(t > 0.0 && t <= end_time)) continue;
+    auto it = std::lower_bound(times_.begin(), times_.end(), t * (1.0 - 1e-12));
+    if (it != times_.end()) listed_.push_back(*it);
+  }
+  listed_.push_back(end_time);
+  std::sort(listed_.begin(), listed_.end());
+  listed_.erase(std::unique(listed_.begin(), listed_.end()), listed_.end());
+}
+
+bool OutputSchedule::listed(double time) const {
+  return std::binary_search(listed_.begin(), listed_.end(), time);
 }
 
 double OutputSchedule::next_after(double time) const {
@@ -48,8 +65,9 @@ double OutputSchedule::next_after(double time) const {
 }
 
 TimeControl::TimeControl(const TimeControls& time, double first_step_factor, double max_growth,
-                         OutputSchedule schedule)
+                         OutputSchedule schedule, TimestepParams timestep)
     : time_(time),
+      timestep_(timestep),
       first_step_factor_(first_step_factor),
       max_growth_(max_growth),
       schedule_(std::move(schedule)) {}
@@ -58,6 +76,9 @@ StepChoice TimeControl::next(double time, long step, double stable_dt) {
   StepChoice choice{stable_dt, StepLimit::stable, false};
   if (time_.fixed_dt) {
     choice = {*time_.fixed_dt, StepLimit::fixed, false};
+  } else if (const auto cap = scheduled_dt_cap(timestep_, time, step)) {
+    // Eq. 25: the schedule replaces the first-step factor and the growth cap.
+    if (*cap < choice.dt) choice = {*cap, StepLimit::schedule, false};
   } else if (step == 0) {
     choice = {stable_dt * first_step_factor_, StepLimit::first_step, false};
   } else if (last_dt_ && choice.dt > max_growth_ * *last_dt_) {

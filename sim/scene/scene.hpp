@@ -12,8 +12,10 @@
 
 #include "riemann/riemann_types.hpp"
 #include "scene/render_controls.hpp"
+#include "domain/growth_params.hpp"
 #include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
+#include "timestep/timestep_params.hpp"
 
 namespace blast {
 
@@ -22,11 +24,16 @@ enum class BoundaryKind { outflow, reflect, periodic };
 /// Order of the boundary sides in Domain::boundary.
 enum class Side { x_low = 0, x_high = 1, y_low = 2, y_high = 3 };
 
+/// none: the whole domain is simulated; quadrant: only x >= cx, y >= cy of a blast centred in
+/// the domain, with reflecting walls on the mirror planes (domain/symmetry.hpp).
+enum class DomainSymmetry { none, quadrant };
+
 struct Domain {
   double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
   double cell_size = 0.01;  ///< square cells; nx = (x_max - x_min) / cell_size, rounded
   std::array<BoundaryKind, 4> boundary{BoundaryKind::outflow, BoundaryKind::outflow,
                                        BoundaryKind::outflow, BoundaryKind::outflow};
+  DomainSymmetry symmetry = DomainSymmetry::none;
   [[nodiscard]] int cells_x() const;
   [[nodiscard]] int cells_y() const;
   friend bool operator==(const Domain&, const Domain&) = default;
@@ -133,6 +140,7 @@ struct Scene {
   std::string source_text;  ///< the full TOML text (after overrides), copied into every output
   Method method = Method::fvm;
   Domain domain;
+  DomainGrowthParams growth;  ///< [domain_growth]: start small and grow (FVM and SPH baselines)
   double gamma = 1.4;
   GasState ambient;
   std::vector<Region> regions;
@@ -140,6 +148,7 @@ struct Scene {
   SphParams sph;  ///< [sph]: the particle solver (method = "sph", and the hybrid's particles)
   HybridParams hybrid;  ///< [hybrid]: the coupling (method = "hybrid")
   TimeControls time;
+  TimestepParams timestep;  ///< [timestep]: plain CFL or the paper's Eq. 25 schedule
   OutputControls output;
   ProbeControls probes;
   StateControls states;

@@ -14,12 +14,15 @@
 
 #include "fvm/fvm_params.hpp"
 #include "io/state_params.hpp"
+#include "domain/growth_params.hpp"
+#include "domain/symmetry.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
 #include "scene/scene_overrides.hpp"
 #include "scene/section_io.hpp"
 #include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
+#include "timestep/timestep_params.hpp"
 
 namespace blast {
 namespace {
@@ -118,6 +121,64 @@ bool check_cells(SectionReader& in, const char* axis, double extent, double h) {
   return true;
 }
 
+/// symmetry = "quadrant" simulates x >= cx, y >= cy with mirror walls through the centre: the
+/// centre must be a cell face and the problem mirror-symmetric (the same boundary on both sides
+/// of each axis). `cells_ok`: the extents and cell size were valid, so cell counts can be told.
+bool check_quadrant_domain(SectionReader& in, const Domain& d, bool cells_ok) {
+  bool ok = true;
+  const char* side_keys[4] = {"boundary_x_low", "boundary_x_high", "boundary_y_low",
+                              "boundary_y_high"};
+  for (int axis = 0; axis < 2; ++axis) {
+    const char* name = axis == 0 ? "x" : "y";
+    const int cells = axis == 0 ? d.cells_x() : d.cells_y();
+    if (cells_ok && cells % 2 != 0) {
+      in.problem("symmetry", std::string("symmetry = \"quadrant\" needs an even number of cells "
+                                         "along ") + name + " (the centre must be a cell face), got " +
+                                 std::to_string(cells));
+      ok = false;
+    }
+    const BoundaryKind low = d.boundary[2 * axis], high = d.boundary[2 * axis + 1];
+    if (low == BoundaryKind::periodic) {
+      in.problem("symmetry", std::string("symmetry = \"quadrant\" cannot be used with periodic ") +
+                                 name + " sides");
+      ok = false;
+    } else if (low != high) {
+      const char* key = in.given(side_keys[2 * axis]) ? side_keys[2 * axis] : side_keys[2 * axis + 1];
+      in.problem(key, std::string("symmetry = \"quadrant\" needs the same boundary on both ") +
+                          name + " sides (a mirror-symmetric problem), got " +
+                          std::string(boundary_name(low)) + " (low) and " +
+                          std::string(boundary_name(high)) + " (high)");
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+/// With quadrant symmetry a region must be its own mirror image across both centre lines of
+/// the domain, and at rest; else the quadrant is not a quarter of the full problem.
+void check_quadrant_region(SectionReader& in, const Region& r, const Domain& d) {
+  const double cx = 0.5 * (d.x_min + d.x_max), cy = 0.5 * (d.y_min + d.y_max);
+  const std::string centre = pair_text({cx, cy});
+  if (r.shape == RegionShape::half_plane) {
+    in.problem("shape", "a half-plane is not mirror-symmetric: [domain] symmetry = \"quadrant\" "
+                        "allows circles centred on " + centre + " and boxes centred on it");
+  } else if (r.shape == RegionShape::circle && in.valid("center") && r.center != std::array{cx, cy}) {
+    in.problem("center", "center = " + pair_text(r.center) + " must be the domain centre " + centre +
+                             " with [domain] symmetry = \"quadrant\"");
+  } else if (r.shape == RegionShape::box && in.valid("box") &&
+             (r.box[0] - cx != cx - r.box[1] || r.box[2] - cy != cy - r.box[3])) {
+    in.problem("box", "box must be centred on the domain centre " + centre +
+                          " with [domain] symmetry = \"quadrant\"");
+  }
+  for (const char* key : {"velocity_x", "velocity_y"}) {
+    const double v = std::string(key) == "velocity_x" ? r.state.velocity_x : r.state.velocity_y;
+    if (v != 0.0 && in.valid(key)) {
+      in.problem(key, std::string(key) + " = " + format_real(v) +
+                          " must be 0 with [domain] symmetry = \"quadrant\"");
+    }
+  }
+}
+
 Domain read_domain(Context& ctx) {
   SectionReader in = ctx.reader("domain");
   Domain d;
@@ -159,21 +220,30 @@ Domain read_domain(Context& ctx) {
                         std::string(boundary_name(d.boundary[low])) + " (low) and " +
                         std::string(boundary_name(d.boundary[high])) + " (high)");
   }
+  d.symmetry = in.string("symmetry") == "quadrant" ? DomainSymmetry::quadrant : DomainSymmetry::none;
+  if (d.symmetry == DomainSymmetry::quadrant) ok = check_quadrant_domain(in, d, ok) && ok;
   ctx.domain_ok = ok;
   return d;
 }
 
-GasState read_ambient(Context& ctx) {
+GasState read_ambient(Context& ctx, const Domain& d) {
   SectionReader in = ctx.reader("ambient");
   GasState g;
   g.density = in.real("density");
   g.velocity_x = in.real("velocity_x");
   g.velocity_y = in.real("velocity_y");
   g.pressure = in.real("pressure");
+  for (auto [key, v] : {std::pair{"velocity_x", g.velocity_x}, std::pair{"velocity_y", g.velocity_y}}) {
+    if (d.symmetry == DomainSymmetry::quadrant && v != 0.0 && in.valid(key)) {
+      in.problem(key, std::string(key) + " = " + format_real(v) +
+                          " must be 0 with [domain] symmetry = \"quadrant\"");
+    }
+  }
   return g;
 }
 
-Region read_region(Context& ctx, const toml::table& table, std::size_t index, double gamma) {
+Region read_region(Context& ctx, const toml::table& table, std::size_t index, double gamma,
+                   const Domain& d) {
   SectionReader in(*find_section("region"), &table, "[region." + std::to_string(index) + "]",
                    ctx.source, ctx.log);
   Region r;
@@ -214,6 +284,9 @@ Region read_region(Context& ctx, const toml::table& table, std::size_t index, do
     in.section_problem(shape == "circle" ? "missing required key 'pressure' (or 'energy')"
                                          : "missing required key 'pressure'");
   }
+  if (d.symmetry == DomainSymmetry::quadrant && ctx.domain_ok && !shape.empty()) {
+    check_quadrant_region(in, r, d);
+  }
   if (pressure) r.state.pressure = *pressure;
   if (r.energy && in.valid("radius") && r.radius > 0.0) {
     r.state.pressure = (gamma - 1.0) * *r.energy / (std::numbers::pi * r.radius * r.radius);
@@ -221,12 +294,12 @@ Region read_region(Context& ctx, const toml::table& table, std::size_t index, do
   return r;
 }
 
-std::vector<Region> read_regions(Context& ctx, double gamma) {
+std::vector<Region> read_regions(Context& ctx, double gamma, const Domain& d) {
   std::vector<Region> regions;
   const toml::array* tables = ctx.root["region"].as_array();
   if (!tables || ctx.broken.contains("region")) return regions;
   for (std::size_t i = 0; i < tables->size(); ++i) {
-    regions.push_back(read_region(ctx, *tables->get(i)->as_table(), i, gamma));
+    regions.push_back(read_region(ctx, *tables->get(i)->as_table(), i, gamma, d));
   }
   return regions;
 }
@@ -275,6 +348,32 @@ ProbeControls read_probes(Context& ctx, const Scene& scene) {
         break;
       }
     }
+  }
+  return p;
+}
+
+/// [domain_growth]: the growing domain is for the stand-alone methods (the paper's hybrid runs on
+/// its full domain from the start) and needs open or mirror sides: a periodic pair has no
+/// meaning on a window of the domain.
+DomainGrowthParams read_domain_growth(Context& ctx, const Scene& scene) {
+  SectionReader in = ctx.reader("domain_growth");
+  DomainGrowthParams p = read_domain_growth_params(in);
+  if (!p.enabled) return p;
+  if (scene.method == Method::hybrid) {
+    in.problem("enabled", "enabled = true is for method \"fvm\" or \"sph\"; the hybrid runs on "
+                          "its whole [domain] from the start (paper sec. 5.1)");
+  }
+  const Domain& d = scene.domain;
+  for (BoundaryKind kind : d.boundary) {
+    if (kind == BoundaryKind::periodic) {
+      in.problem("enabled", "enabled = true cannot be used with periodic [domain] sides");
+      break;
+    }
+  }
+  if (ctx.domain_ok && in.valid("initial_size") &&
+      !(p.initial_size < std::max(d.x_max - d.x_min, d.y_max - d.y_min))) {
+    in.problem("initial_size", "initial_size = " + format_real(p.initial_size) +
+                                   " must be smaller than the [domain], where growth ends");
   }
   return p;
 }
@@ -333,13 +432,14 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   read_scene_section(ctx, scene);
   scene.domain = read_domain(ctx);
   scene.gamma = ctx.reader("gas").real("gamma");
-  scene.ambient = read_ambient(ctx);
-  scene.regions = read_regions(ctx, scene.gamma);
+  scene.ambient = read_ambient(ctx, scene.domain);
+  scene.regions = read_regions(ctx, scene.gamma, scene.domain);
   SectionReader fvm = ctx.reader("fvm");
   scene.fvm = read_fvm_params(fvm);
   if (ctx.domain_ok && fvm.valid("ghost_cells")) {
     // The ghost cells of each side are filled from as many interior cells.
-    const int fewest = std::min(scene.domain.cells_x(), scene.domain.cells_y());
+    const Domain simulated = simulated_domain(scene.domain);  // a quadrant has half the cells
+    const int fewest = std::min(simulated.cells_x(), simulated.cells_y());
     if (fewest < scene.fvm.ghost_cells) {
       ctx.reader("domain").problem(
           "cell_size", "cell_size = " + format_real(scene.domain.cell_size) + " gives " +
@@ -352,8 +452,16 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   SectionReader hybrid = ctx.reader("hybrid");
   scene.hybrid = read_hybrid_params(hybrid);
   scene.time = read_time(ctx);
+  {
+    SectionReader timestep = ctx.reader("timestep");
+    scene.timestep = read_timestep_params(timestep);
+    if (scene.timestep.rule == TimestepRule::paper && scene.time.fixed_dt) {
+      timestep.problem("schedule", "schedule = \"paper\" and [time] fixed_dt exclude each other");
+    }
+  }
   scene.output = read_output(ctx, scene.time.end_time);
   scene.probes = read_probes(ctx, scene);
+  scene.growth = read_domain_growth(ctx, scene);
   SectionReader states = ctx.reader("states");
   scene.states = read_state_controls(states);
   scene.reference = read_reference(ctx, scene.domain);

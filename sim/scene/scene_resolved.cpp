@@ -3,6 +3,7 @@
 // if a key of the spec was forgotten, so the output always lists every key.
 #include <string>
 
+#include "domain/growth_params.hpp"
 #include "fvm/fvm_params.hpp"
 #include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
@@ -11,6 +12,7 @@
 #include "scene/section_io.hpp"
 #include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
+#include "timestep/timestep_params.hpp"
 
 namespace blast {
 namespace {
@@ -70,7 +72,10 @@ std::string resolved_scene_toml(const Scene& scene) {
     out.string("boundary_x_high", boundary_name(d.boundary[1]));
     out.string("boundary_y_low", boundary_name(d.boundary[2]));
     out.string("boundary_y_high", boundary_name(d.boundary[3]));
+    out.string("symmetry", d.symmetry == DomainSymmetry::quadrant ? "quadrant" : "none");
   });
+  section("domain_growth",
+          [&](SectionWriter& out) { write_domain_growth_params(scene.growth, out); });
   section("gas", [&](SectionWriter& out) { out.real("gamma", scene.gamma); });
   section("ambient", [&](SectionWriter& out) { write_state(scene.ambient, out, true); });
   for (const Region& r : scene.regions) (text += '\n') += region_text(r);
@@ -83,6 +88,7 @@ std::string resolved_scene_toml(const Scene& scene) {
     out.integer("max_steps", scene.time.max_steps);
     if (scene.time.fixed_dt) out.real("fixed_dt", *scene.time.fixed_dt);
   });
+  section("timestep", [&](SectionWriter& out) { write_timestep_params(scene.timestep, out); });
   section("output", [&](SectionWriter& out) {
     out.string("directory", scene.output.directory);
     if (scene.output.interval) out.real("interval", *scene.output.interval);

@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "domain/growth_params.hpp"
 #include "fvm/fvm_params.hpp"
 #include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
 #include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
+#include "timestep/timestep_params.hpp"
 
 namespace blast {
 namespace {
@@ -53,7 +55,14 @@ SectionSpec domain_section() {
        string_param("boundary_y_low", k_unset, side_doc, kinds,
                     rule_only("periodic on both y sides")),
        string_param("boundary_y_high", k_unset, side_doc, kinds,
-                    rule_only("periodic on both y sides"))},
+                    rule_only("periodic on both y sides")),
+       string_param("symmetry", "\"none\"",
+                    "none: the whole domain; quadrant: only x >= cx, y >= cy of a blast centred "
+                    "in the domain, reflecting walls on the two mirror planes through the centre",
+                    {"none", "quadrant"},
+                    rule_only("quadrant: even cell counts, the same boundary on opposite sides "
+                              "(not periodic), regions mirror-symmetric about the centre, no "
+                              "velocities"))},
       {}};
 }
 
@@ -159,8 +168,8 @@ SectionSpec reference_section() {
 
 const std::vector<SectionSpec>& scene_sections() {
   static const std::vector<SectionSpec> sections{
-      scene_section(),  domain_section(),    gas_section(),    ambient_section(), region_section(),
-      fvm_section(),    sph_section(), hybrid_section(),       time_section(),   output_section(),  probes_section(),
+      scene_section(),  domain_section(),    domain_growth_section(), gas_section(),    ambient_section(), region_section(),
+      fvm_section(),    sph_section(), hybrid_section(),       time_section(),   timestep_section(), output_section(),  probes_section(),
       states_section(), reference_section(), render_section(), lineout_section()};
   return sections;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "domain/symmetry.hpp"
 #include "fvm/grid.hpp"
 #include "fvm/initial_conditions.hpp"
 #include "run/simulation.hpp"
@@ -42,7 +43,7 @@ int frozen_layers(const Scene& scene) {
 }
 
 ParticleArrays make_lattice(const Scene& scene) {
-  const Domain& d = scene.domain;
+  const Domain d = simulated_domain(scene.domain);  // the quadrant, reflecting on its inner sides
   const double dx = particle_spacing(scene);
   const int nx = whole_spacings(d.x_max - d.x_min, dx, "x");
   const int ny = whole_spacings(d.y_max - d.y_min, dx, "y");
@@ -65,8 +66,9 @@ ParticleArrays make_lattice(const Scene& scene) {
   set_initial_conditions(scene, g, cells);
 
   const IdealGas gas{scene.gamma};
+  const Domain& full = scene.domain;  // the default radial centre is the full domain's
   const std::array<double, 2> radial_center = scene.sph.radial_center.value_or(
-      std::array<double, 2>{0.5 * (d.x_min + d.x_max), 0.5 * (d.y_min + d.y_max)});
+      std::array<double, 2>{0.5 * (full.x_min + full.x_max), 0.5 * (full.y_min + full.y_max)});
   ParticleArrays p;
   p.resize(g.size());
   std::size_t n = 0;

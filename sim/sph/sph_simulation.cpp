@@ -4,12 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "domain/symmetry.hpp"
 #include "sph/lattice.hpp"
 
 namespace blast {
 
 sph::Box sph_box(const Scene& scene) {
-  const Domain& d = scene.domain;
+  const Domain d = simulated_domain(scene.domain);  // the quadrant, with its mirror walls
   return {d.x_min, d.x_max, d.y_min, d.y_max, d.boundary};
 }
 

@@ -16,10 +16,11 @@ namespace {
 /// A stand-in method: stable step 0.1, goes bad after `bad_after` steps.
 class FakeSimulation final : public Simulation {
  public:
-  explicit FakeSimulation(long bad_after) : bad_after_(bad_after) {}
+  explicit FakeSimulation(long bad_after, double stable = 0.1)
+      : bad_after_(bad_after), stable_(stable) {}
   std::string method_name() const override { return "fake"; }
   const IdealGas& gas() const override { return gas_; }
-  double stable_time_step() override { return 0.1; }
+  double stable_time_step() override { return stable_; }
   void advance(double) override { ++steps_; }
   std::optional<std::string> health_problem() const override {
     if (steps_ >= bad_after_) return std::string("particle 7 at (0.5, 0.25): density nan");
@@ -33,6 +34,7 @@ class FakeSimulation final : public Simulation {
  private:
   IdealGas gas_;
   long bad_after_;
+  double stable_;
   long steps_ = 0;
 };
 
@@ -120,4 +122,26 @@ TEST_CASE("the FVM health check finds a NaN or negative-pressure cell", "[run][f
   REQUIRE(problem);
   // The first bad cell in row order is (5, 9): rows are scanned from j = 0 upward.
   CHECK_THAT(*problem, Catch::Contains("cell (5, 9)") && Catch::Contains("2 bad cells"));
+}
+
+TEST_CASE("outputs land exactly on the paper's lineout times, with its step schedule", "[run]") {
+  // 1 kt: Eq. 25 from 6.25e-11 s, a CFL step of 7e-6 s that divides none of the times, and
+  // the lineout times of the paper's Figs. 8 and 13 besides an interval of 300 us.
+  Scene scene;
+  scene.name = "lineout-times";
+  scene.time.end_time = 1e-3;
+  scene.output.interval = 300e-6;
+  scene.output.times = {18e-6, 100e-6, 225e-6, 631e-6, 1e-3};
+  scene.timestep.rule = TimestepRule::paper;
+  scene.timestep.dt_initial = 6.25e-11;
+  FakeSimulation simulation(1000000, 7e-6);
+  Counts counts;
+  std::vector<std::unique_ptr<Observer>> observers;
+  observers.push_back(std::make_unique<CountingObserver>(counts));
+  const RunSummary summary = run_simulation(scene, simulation, observers);
+  REQUIRE(summary.outcome.completed);
+  // Exactly these doubles: the loop sets the time to the output time when a step lands on it.
+  CHECK(counts.output_times ==
+        std::vector<double>{0.0, 18e-6, 100e-6, 225e-6, 300e-6, 2 * 300e-6, 631e-6, 3 * 300e-6,
+                            1e-3});
 }

@@ -75,3 +75,18 @@ TEST_CASE("a fixed time step is used as given, still landing on outputs", "[run]
   CHECK(s.dt == Approx(0.001));
   CHECK(s.lands_on_output);
 }
+
+TEST_CASE("listed output times are told apart from the regular interval", "[run]") {
+  OutputControls output;
+  output.interval = 100e-6;
+  output.times = {18e-6, 100e-6, 225e-6, 631e-6};
+  const OutputSchedule schedule(output, 1e-3);
+  REQUIRE(schedule.times().size() == 13);  // 10 multiples of 100 us, plus 18, 225 and 631 us
+  CHECK(schedule.listed(18e-6));
+  CHECK(schedule.listed(100e-6));  // listed and on the interval
+  CHECK(schedule.listed(225e-6));
+  CHECK(schedule.listed(631e-6));
+  CHECK(schedule.listed(1e-3));  // the end
+  CHECK_FALSE(schedule.listed(200e-6));
+  CHECK_FALSE(schedule.listed(0.0));
+}

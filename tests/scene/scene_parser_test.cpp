@@ -252,8 +252,8 @@ TEST_CASE("the section registry is consistent", "[scene][help]") {
   const auto& sections = scene_sections();
   std::vector<std::string> names;
   for (const auto& s : sections) names.push_back(s.name);
-  CHECK(names == std::vector<std::string>{"scene", "domain", "gas", "ambient", "region", "fvm",
-                                          "sph", "hybrid", "time", "output", "probes", "states", "reference",
+  CHECK(names == std::vector<std::string>{"scene", "domain", "domain_growth", "gas", "ambient", "region", "fvm",
+                                          "sph", "hybrid", "time", "timestep", "output", "probes", "states", "reference",
                                           "render", "lineout"});
   CHECK(find_section("fvm") != nullptr);
   CHECK(find_section("fvm")->find("cfl")->default_text == "0.8");
