@@ -196,13 +196,10 @@ TEST_CASE("a growing Sedov run is the fixed large-domain run, bit for bit", "[do
   CHECK(a.totals().mass + outside_area == Approx(b.totals().mass).epsilon(1e-14));
 }
 
-TEST_CASE("with the default threshold and a thin margin the growing run is close, not exact",
-          "[domain][fvm]") {
-  // A margin of 3 cells lets sub-threshold changes reach the outflow edge before the window
-  // grows: the edge's zero-gradient ghosts then differ from the large grid's cells by up to the
-  // threshold, and that difference is carried inward. It stays at the threshold's size.
-  Scene growing = sedov(true);
-  growing.growth.margin_cells = 3;
+namespace {
+
+/// max |rho_growing - rho_fixed| over the growing run's final window, and the peak density.
+std::pair<double, double> density_difference(const Scene& growing) {
   const Scene fixed = sedov(false);
   FvmSimulation a(growing), b(fixed);
   REQUIRE(run_simulation(growing, a, {}).outcome.completed);
@@ -218,9 +215,28 @@ TEST_CASE("with the default threshold and a thin margin the growing run is close
       worst = std::max(worst, std::abs(a.solver().conserved().density[g.index(i, j)] - rho_fixed));
     }
   }
-  INFO("largest density difference " << worst << " (peak density " << peak << ")");
+  return {worst, peak};
+}
+
+}  // namespace
+
+TEST_CASE("the default threshold and margin are exact too; a coarse one is close, not exact",
+          "[domain][fvm]") {
+  // Defaults (1e-6, 10 cells): the front of a shock is steep, so the window grows before any
+  // change, however small, reaches its edge.
+  const auto [exact, peak] = density_difference(sedov(true));
   CHECK(peak > 3.0);
-  CHECK(worst < 1e-4 * peak);
+  CHECK(exact == 0.0);
+  // A 5 % threshold and a 2-cell margin let the shock's foot reach the outflow edge before the
+  // window grows: the zero-gradient ghosts there are not the large grid's cells, and the
+  // difference is carried inward. It stays small next to the peak density.
+  Scene coarse = sedov(true);
+  coarse.growth.threshold = 0.05;
+  coarse.growth.margin_cells = 2;
+  const auto [worst, coarse_peak] = density_difference(coarse);
+  INFO("largest density difference " << worst << " (peak density " << coarse_peak << ")");
+  CHECK(worst > 0.0);
+  CHECK(worst < 0.05 * coarse_peak);
 }
 
 TEST_CASE("[domain_growth] errors name the file, line and key", "[domain][scene]") {
