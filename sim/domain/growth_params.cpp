@@ -27,8 +27,9 @@ const SectionSpec& domain_growth_section() {
                        "side lengths where the next increment takes over",
                        greater_than(0.0, "increasing")),
        real_param("threshold", "1e-06", "-",
-                  "a cell is disturbed where its density or energy departs from the ambient gas's "
-                  "by more than this relative amount",
+                  "FVM: a cell is disturbed where its density or energy departs from the ambient "
+                  "gas's by more than this relative amount; SPH: a particle where its speed "
+                  "exceeds this fraction of the ambient sound speed",
                   at_least(0.0)),
        integer_param("margin_cells", "10", "cells",
                      "grow when a disturbed cell (FVM) or particle (SPH) is this close to an edge",

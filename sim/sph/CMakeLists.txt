@@ -8,6 +8,7 @@ target_sources(blast_sim PRIVATE
   gsph_forces.cpp
   gsph_solver.cpp
   lattice.cpp
+  lattice_growth.cpp
   neighbour_list.cpp
   particle_probes.cpp
   particles.cpp

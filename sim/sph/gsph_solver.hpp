@@ -62,6 +62,8 @@ class GsphSolver {
   /// After edit_particles(): every array has the new particle count; recomputes ghosts, h,
   /// neighbours, density and the EOS at the current positions.
   void refresh();
+  /// Moves the walls (a growing domain); call refresh() before the next step.
+  void set_box(const Box& box) { box_ = box; }
   /// Real particles: the first real_count() entries of particles() (ghosts follow).
   [[nodiscard]] std::size_t real_count() const { return real_; }
   [[nodiscard]] std::size_t ghost_count() const { return ghosts_.size(); }

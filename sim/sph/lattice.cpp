@@ -43,7 +43,11 @@ int frozen_layers(const Scene& scene) {
 }
 
 ParticleArrays make_lattice(const Scene& scene) {
-  const Domain d = simulated_domain(scene.domain);  // the quadrant, reflecting on its inner sides
+  // The quadrant, reflecting on its inner sides, or the whole domain.
+  return make_lattice(scene, simulated_domain(scene.domain));
+}
+
+ParticleArrays make_lattice(const Scene& scene, const Domain& d) {
   const double dx = particle_spacing(scene);
   const int nx = whole_spacings(d.x_max - d.x_min, dx, "x");
   const int ny = whole_spacings(d.y_max - d.y_min, dx, "y");

@@ -24,4 +24,9 @@ namespace blast::sph {
 /// The particles of the scene, ids 0, 1, ... in lattice order (row by row, from y_min).
 [[nodiscard]] ParticleArrays make_lattice(const Scene& scene);
 
+/// The same on `box`, a part of the simulated domain with the lattice's sites and its own
+/// boundary kinds (a window of a growing domain); the scene's regions and energies as on the
+/// whole domain, as long as the regions lie inside `box`.
+[[nodiscard]] ParticleArrays make_lattice(const Scene& scene, const Domain& box);
+
 }  // namespace blast::sph

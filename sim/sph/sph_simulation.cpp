@@ -1,11 +1,14 @@
 // See sph_simulation.hpp.
 #include "sph/sph_simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "domain/symmetry.hpp"
 #include "sph/lattice.hpp"
+#include "sph/lattice_growth.hpp"
 
 namespace blast {
 
@@ -14,13 +17,115 @@ sph::Box sph_box(const Scene& scene) {
   return {d.x_min, d.x_max, d.y_min, d.y_max, d.boundary};
 }
 
+namespace {
+
+/// The lattice of the simulated domain as a grid of spacing-sized squares, for DomainGrowth.
+GridGeometry lattice_grid(const Scene& scene, double spacing) {
+  const Domain d = simulated_domain(scene.domain);
+  GridGeometry g;
+  g.nx = static_cast<int>(std::lround((d.x_max - d.x_min) / spacing));
+  g.ny = static_cast<int>(std::lround((d.y_max - d.y_min) / spacing));
+  g.ghost_cells = 1;
+  g.x_min = d.x_min;
+  g.y_min = d.y_min;
+  g.dx = g.dy = spacing;
+  return g;
+}
+
+/// Whether every region lies inside `box` shrunk by `margin` on the sides marked in `sides` (the
+/// others are the domain's own, e.g. a quadrant's mirror walls). A half-plane never does.
+bool regions_inside(const Scene& scene, const Domain& box, double margin,
+                    const std::array<bool, 4>& sides) {
+  for (const Region& r : scene.regions) {
+    std::array<double, 4> extent{};  // x0, x1, y0, y1
+    if (r.shape == RegionShape::half_plane) return false;
+    if (r.shape == RegionShape::box) extent = r.box;
+    if (r.shape == RegionShape::circle) {
+      extent = {r.center[0] - r.radius, r.center[0] + r.radius, r.center[1] - r.radius,
+                r.center[1] + r.radius};
+    }
+    if ((sides[0] && extent[0] < box.x_min + margin) ||
+        (sides[1] && extent[1] > box.x_max - margin) ||
+        (sides[2] && extent[2] < box.y_min + margin) ||
+        (sides[3] && extent[3] > box.y_max - margin)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 SphSimulation::SphSimulation(const Scene& scene)
-    : spacing_(sph::particle_spacing(scene)),
-      solver_(sph::make_lattice(scene), sph_box(scene), IdealGas{scene.gamma}, scene.sph) {}
+    : scene_(scene),
+      spacing_(sph::particle_spacing(scene)),
+      ambient_sound_speed_(IdealGas{scene.gamma}.sound_speed(scene.ambient.density,
+                                                              scene.ambient.pressure)) {
+  if (scene.growth.enabled) {
+    const Domain d = simulated_domain(scene.domain);
+    growth_.emplace(scene.growth, lattice_grid(scene, spacing_), d.boundary, *scene.probes.center);
+    // The charge's energy is spread over the lattice squares it covers: lay it whole.
+    const double margin = scene.growth.margin_cells * spacing_;
+    while (!regions_inside(scene, current_box(), margin, growth_->growable_sides()) &&
+           growth_->grow()) {
+    }
+  }
+  sph::ParticleArrays particles = sph::make_lattice(scene, current_box());
+  next_id_ = static_cast<std::int64_t>(particles.size());
+  const Domain box = current_box();
+  solver_ = std::make_unique<sph::GsphSolver>(
+      std::move(particles), sph::Box{box.x_min, box.x_max, box.y_min, box.y_max, box.boundary},
+      IdealGas{scene.gamma}, scene.sph);
+}
+
+Domain SphSimulation::current_box() const {
+  Domain d = simulated_domain(scene_.domain);
+  if (!growth_) return d;
+  const GridGeometry g = growth_->geometry();
+  d.x_min = g.x_min;
+  d.y_min = g.y_min;
+  // The far sides as the lattice's faces, exactly the domain's where the window reached it.
+  const CellWindow& w = growth_->window();
+  const GridGeometry full = lattice_grid(scene_, spacing_);
+  if (w.i_end < full.nx) d.x_max = full.x_min + w.i_end * spacing_;
+  if (w.j_end < full.ny) d.y_max = full.y_min + w.j_end * spacing_;
+  d.boundary = growth_->boundaries();
+  return d;
+}
+
+void SphSimulation::advance(double dt) {
+  solver_->advance(dt);
+  time_ += dt;
+  ++steps_;
+  if (growth_) grow_while_near_edge();
+}
+
+void SphSimulation::grow_while_near_edge() {
+  const DomainGrowthParams& p = scene_.growth;
+  while (sph::particle_disturbance_near_edge(solver_->particles(), solver_->real_count(),
+                                             current_box(), p.margin_cells * spacing_,
+                                             p.threshold * ambient_sound_speed_,
+                                             growth_->growable_sides())) {
+    const Domain old_box = current_box();
+    if (!growth_->grow()) break;
+    const Domain box = current_box();
+    sph::grow_lattice(solver_->edit_particles(), scene_, old_box, box, next_id_);
+    solver_->set_box({box.x_min, box.x_max, box.y_min, box.y_max, box.boundary});
+    solver_->refresh();
+    std::ostringstream event;
+    event.precision(9);
+    event << "step " << steps_ << ", t = " << time_ << ": domain grown to " << growth_->size()
+          << " ([" << box.x_min << ", " << box.x_max << "] x [" << box.y_min << ", " << box.y_max
+          << "], " << solver_->real_count() << " particles): a particle within "
+          << p.margin_cells << " spacings of an edge moves faster than " << p.threshold
+          << " x the ambient sound speed";
+    events_.push_back(event.str());
+  }
+}
 
 std::optional<std::string> SphSimulation::health_problem() const {
-  const sph::ParticleArrays& p = solver_.particles();
-  for (std::size_t i = 0; i < solver_.real_count(); ++i) {
+  const sph::ParticleArrays& p = solver_->particles();
+  for (std::size_t i = 0; i < solver_->real_count(); ++i) {
     const char* what = nullptr;
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) {
       what = "non-finite position";
@@ -43,10 +148,10 @@ std::optional<std::string> SphSimulation::health_problem() const {
 }
 
 Totals SphSimulation::totals() const {
-  const sph::ParticleArrays& p = solver_.particles();
+  const sph::ParticleArrays& p = solver_->particles();
   const auto frozen = static_cast<std::int8_t>(ParticleRegion::boundary);
   double mass = 0.0, momentum_x = 0.0, momentum_y = 0.0, energy = 0.0;
-  const long count = static_cast<long>(solver_.real_count());
+  const long count = static_cast<long>(solver_->real_count());
 #pragma omp parallel for reduction(+ : mass, momentum_x, momentum_y, energy) schedule(static) if(count >= sph::kParallelSimpleLoops)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
@@ -61,9 +166,9 @@ Totals SphSimulation::totals() const {
 }
 
 std::optional<ParticleView> SphSimulation::particles() const {
-  const sph::ParticleArrays& p = solver_.particles();
+  const sph::ParticleArrays& p = solver_->particles();
   ParticleView v;
-  v.count = solver_.real_count();
+  v.count = solver_->real_count();
   v.id = p.id.data();
   v.position_x = p.x.data();
   v.position_y = p.y.data();
@@ -79,17 +184,17 @@ std::optional<ParticleView> SphSimulation::particles() const {
 }
 
 std::vector<PlanItem> SphSimulation::plan() const {
-  const sph::ParticleArrays& p = solver_.particles();
-  const SphParams& s = solver_.params();
+  const sph::ParticleArrays& p = solver_->particles();
+  const SphParams& s = solver_->params();
   std::size_t frozen = 0;
-  for (std::size_t i = 0; i < solver_.real_count(); ++i) {
+  for (std::size_t i = 0; i < solver_->real_count(); ++i) {
     frozen += p.region[i] == static_cast<std::int8_t>(ParticleRegion::boundary);
   }
   std::vector<PlanItem> items;
   std::ostringstream particles;
-  particles << solver_.real_count() - frozen << " active + " << frozen
+  particles << solver_->real_count() - frozen << " active + " << frozen
             << " frozen boundary particles, lattice spacing " << spacing_ << ", "
-            << solver_.ghost_count() << " ghosts";
+            << solver_->ghost_count() << " ghosts";
   items.push_back({"sph particles", particles.str()});
   std::ostringstream scheme;
   scheme << "GSPH (Inutsuka 2002, Puri & Ramachandran 2014), " << sph_kernel_name(s.kernel)
@@ -103,15 +208,27 @@ std::vector<PlanItem> SphSimulation::plan() const {
   const double per_particle = 24.0 * 8.0 + 4.0 * 80.0;  // fields plus ~80 neighbour indices
   memory << "about " << per_particle * static_cast<double>(p.size()) / (1024.0 * 1024.0) << " MiB";
   items.push_back({"sph memory", memory.str()});
+  if (growth_) {
+    const Domain box = current_box();
+    std::ostringstream growth;
+    growth << "from [" << box.x_min << ", " << box.x_max << "] x [" << box.y_min << ", "
+           << box.y_max << "] up to the [domain], when a particle within "
+           << scene_.growth.margin_cells << " spacings of an edge moves faster than "
+           << scene_.growth.threshold << " x the ambient sound speed";
+    items.push_back({"sph growing domain", growth.str()});
+  }
   return items;
 }
 
 std::vector<std::pair<std::string, double>> SphSimulation::counters() const {
-  const sph::SolverCounters& c = solver_.counters();
-  return {{"sph pair evaluations", static_cast<double>(c.pairs)},
-          {"sph reconstructed states reset to particle values",
-           static_cast<double>(c.reconstruction_fallbacks)},
-          {"sph particles that left the domain", static_cast<double>(c.removed)}};
+  const sph::SolverCounters& c = solver_->counters();
+  std::vector<std::pair<std::string, double>> list{
+      {"sph pair evaluations", static_cast<double>(c.pairs)},
+      {"sph reconstructed states reset to particle values",
+       static_cast<double>(c.reconstruction_fallbacks)},
+      {"sph particles that left the domain", static_cast<double>(c.removed)}};
+  if (growth_) list.emplace_back("sph domain growths", static_cast<double>(events_.size()));
+  return list;
 }
 
 }  // namespace blast

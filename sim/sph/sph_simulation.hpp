@@ -1,6 +1,13 @@
 // The stand-alone particle method as a Simulation (the paper's "SPH" runs, sec. 3.2): a GSPH
-// solver on the scene's initial lattice, with the scene's boundaries.
+// solver on the scene's initial lattice, with the scene's boundaries, on the simulated domain
+// (the quadrant with quadrant symmetry), optionally growing from a small square around the blast
+// (paper sec. 5.1, domain/domain_growth.hpp, sph/lattice_growth.hpp).
 #pragma once
+
+#include <memory>
+#include <optional>
+
+#include "domain/domain_growth.hpp"
 
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
@@ -14,10 +21,12 @@ class SphSimulation final : public Simulation {
   explicit SphSimulation(const Scene& scene);
 
   [[nodiscard]] std::string method_name() const override { return "sph"; }
-  [[nodiscard]] const IdealGas& gas() const override { return solver_.gas(); }
+  [[nodiscard]] const IdealGas& gas() const override { return solver_->gas(); }
   /// cfl min(h / c) over the active particles.
-  [[nodiscard]] double stable_time_step() override { return solver_.stable_time_step(); }
-  void advance(double dt) override { solver_.advance(dt); }
+  [[nodiscard]] double stable_time_step() override { return solver_->stable_time_step(); }
+  /// One GSPH step; with a growing domain, then enlarges the box while a particle within
+  /// margin_cells spacings of a side that can move has been set in motion.
+  void advance(double dt) override;
   /// The first real particle with a NaN, or a non-positive density, pressure or energy.
   [[nodiscard]] std::optional<std::string> health_problem() const override;
   /// Mass, momentum and total energy m (e + |v|^2 / 2) of the active particles (the frozen
@@ -28,13 +37,26 @@ class SphSimulation final : public Simulation {
   [[nodiscard]] std::optional<ParticleView> particles() const override;
   [[nodiscard]] std::vector<PlanItem> plan() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+  /// One line per growth of the domain.
+  [[nodiscard]] const std::vector<std::string>& events() const override { return events_; }
 
-  [[nodiscard]] sph::GsphSolver& solver() { return solver_; }
-  [[nodiscard]] const sph::GsphSolver& solver() const { return solver_; }
+  [[nodiscard]] sph::GsphSolver& solver() { return *solver_; }
+  [[nodiscard]] const sph::GsphSolver& solver() const { return *solver_; }
+  /// The box the particles live in now (the growing domain's window, else the simulated domain).
+  [[nodiscard]] Domain current_box() const;
 
  private:
+  void grow_while_near_edge();
+
+  Scene scene_;  ///< for laying new lattice rows when the domain grows
   double spacing_;
-  sph::GsphSolver solver_;
+  std::optional<DomainGrowth> growth_;
+  std::unique_ptr<sph::GsphSolver> solver_;
+  std::int64_t next_id_ = 0;
+  double ambient_sound_speed_ = 0.0;
+  double time_ = 0.0;
+  long steps_ = 0;
+  std::vector<std::string> events_;
 };
 
 /// The SPH solver's box: the scene's domain and boundary kinds.
