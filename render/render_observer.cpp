@@ -64,7 +64,9 @@ void RenderObserver::on_start(const RunView& view) {
              << error.message() << "\n";
   {
     const auto grid = view.simulation.grid();
-    const GridGeometry geometry = grid ? *grid->geometry : domain_geometry(scene_.domain);
+    // A growing domain starts small: a lineout is checked against the domain it grows to.
+    const GridGeometry geometry =
+        grid && !scene_.growth.enabled ? *grid->geometry : domain_geometry(scene_.domain);
     for (const Lineout& l : scene_.lineouts) {
       const double outside = lineout_outside_fraction(l, geometry);
       if (outside > 0.0) {

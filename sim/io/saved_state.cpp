@@ -34,10 +34,16 @@ SavedState::SavedState(LoadedState state, const Domain& domain, int ghost_cells)
                   to->data() + geometry_.index(0, j));
     }
   }
-  // The simulated domain's boundaries: a quadrant's inner sides are mirror walls.
-  if (geometry_.ghost_cells > 0) {
-    fill_ghost_cells(geometry_, simulated_domain(domain).boundary, conserved_);
-  }
+  // The simulated domain's boundaries (a quadrant's inner sides are mirror walls); a side of a
+  // growing domain's window that had not reached the domain's edge was open (outflow).
+  const Domain simulated = simulated_domain(domain);
+  BoundarySet sides = simulated.boundary;
+  const double tolerance = 1e-6 * std::min(s.dx, s.dy);
+  if (s.x_min > simulated.x_min + tolerance) sides[0] = BoundaryKind::outflow;
+  if (s.x_min + s.nx * s.dx < simulated.x_max - tolerance) sides[1] = BoundaryKind::outflow;
+  if (s.y_min > simulated.y_min + tolerance) sides[2] = BoundaryKind::outflow;
+  if (s.y_min + s.ny * s.dy < simulated.y_max - tolerance) sides[3] = BoundaryKind::outflow;
+  if (geometry_.ghost_cells > 0) fill_ghost_cells(geometry_, sides, conserved_);
 }
 
 std::string SavedState::method_name() const {

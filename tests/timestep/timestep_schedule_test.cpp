@@ -3,6 +3,12 @@
 // TimeControl (with the CFL limit, an output time at 18 us, and what follows it).
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "hybrid/hybrid_simulation.hpp"
+#include "run/run_loop.hpp"
 #include "run/time_control.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_parser.hpp"
@@ -147,4 +153,48 @@ TEST_CASE("[timestep] in a scene: keys, defaults and errors naming file, line an
   // fixed_dt in [time] (line 12 with this head) and the schedule cannot both set the step.
   CHECK_THAT(parse_error(head, "fixed_dt = 1e-6\n[timestep]\nschedule = \"paper\"\ndt_initial = 1e-10\n"),
              Catch::Contains("t.toml:14: [timestep] schedule = \"paper\" and [time] fixed_dt"));
+}
+
+namespace {
+
+/// Records the step and its limit at every step.
+class StepRecorder final : public Observer {
+ public:
+  explicit StepRecorder(std::vector<std::pair<double, StepLimit>>& steps) : steps_(steps) {}
+  std::string name() const override { return "steps"; }
+  void on_step(const RunView& v) override { steps_.emplace_back(v.dt, v.limit); }
+
+ private:
+  std::vector<std::pair<double, StepLimit>>& steps_;
+};
+
+}  // namespace
+
+TEST_CASE("the hybrid's FVM step follows the schedule (SPH sub-cycles inside it)",
+          "[timestep][hybrid]") {
+  // The paper's own dimensionless hybrid blast without its fixed step, on Eq. 25 from 1e-5:
+  // the coarse CFL step is ~8e-4, so the first steps are the schedule's.
+  std::ifstream file(std::string(BLAST_SOURCE_DIR) + "/scenes/seed-blast.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string scene_text = text.str();
+  const std::string fixed = "fixed_dt = 1e-3";
+  REQUIRE(scene_text.find(fixed) != std::string::npos);
+  scene_text.replace(scene_text.find(fixed), fixed.size(), "max_steps = 4");
+  scene_text += "\n[timestep]\nschedule = \"paper\"\ndt_initial = 1e-5\nschedule_end = 1e-3\n";
+  const Scene scene = parse_scene(scene_text, "seed-blast-eq25.toml");
+  HybridSimulation simulation(scene);
+  std::vector<std::pair<double, StepLimit>> steps;
+  std::vector<std::unique_ptr<Observer>> observers;
+  observers.push_back(std::make_unique<StepRecorder>(steps));
+  const RunSummary summary = run_simulation(scene, simulation, observers);
+  INFO(summary.outcome.failure);
+  REQUIRE(summary.steps == 4);
+  REQUIRE(steps.size() == 4);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double n = static_cast<double>(k + 1);
+    CHECK(steps[k].first == Approx(1e-5 * n * n).epsilon(1e-15));
+    CHECK(steps[k].second == StepLimit::schedule);
+  }
+  CHECK(simulation.hybrid_counters().sub_steps >= 4);  // the particles took at least one step each
 }
