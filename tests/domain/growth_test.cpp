@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
+#include <optional>
 
 #include "domain/domain_growth.hpp"
 #include "domain/regrid.hpp"
@@ -264,4 +266,77 @@ TEST_CASE("[domain_growth] errors name the file, line and key", "[domain][scene]
              Catch::Contains("g.toml:14: [domain_growth] limits[1] = 2 must be > limits[0] = 3"));
   CHECK_THAT(error_of("[domain_growth]\nmargin_cells = 0\n"),
              Catch::Contains("g.toml:14: [domain_growth] margin_cells = 0 must be >= 1"));
+}
+
+namespace {
+
+/// The growth reference of the last step, as a restart state saves it.
+class LastView final : public Observer {
+ public:
+  explicit LastView(std::optional<double>& reference) : reference_(reference) {}
+  std::string name() const override { return "last"; }
+  void on_finish(const RunView& v, const RunOutcome&) override {
+    reference_ = v.growth_reference_dt;
+  }
+
+ private:
+  std::optional<double>& reference_;
+};
+
+StateSnapshot snapshot_of(const FvmSimulation& simulation, double time, long step,
+                          std::optional<double> reference) {
+  StateSnapshot s;
+  s.time = time;
+  s.step = step;
+  s.growth_reference_dt = reference;
+  s.gamma = simulation.gas().gamma;
+  const GridGeometry& g = simulation.solver().geometry();
+  const ConservedFields& u = simulation.solver().conserved();
+  StateSnapshot::Grid grid;
+  grid.nx = g.nx;
+  grid.ny = g.ny;
+  grid.x_min = g.x_min;
+  grid.y_min = g.y_min;
+  grid.dx = g.dx;
+  grid.dy = g.dy;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = g.index(i, j);
+      grid.density.push_back(u.density[k]);
+      grid.momentum_x.push_back(u.momentum_x[k]);
+      grid.momentum_y.push_back(u.momentum_y[k]);
+      grid.energy.push_back(u.energy[k]);
+    }
+  }
+  s.grid = std::move(grid);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a growing run restarts on its saved window and ends as the uninterrupted run",
+          "[domain][fvm]") {
+  const Scene scene = sedov(true);
+  Scene first_part = scene;
+  first_part.time.max_steps = 30;  // after two growths, before the others
+  FvmSimulation first(first_part);
+  std::optional<double> reference;
+  std::vector<std::unique_ptr<Observer>> observers;
+  observers.push_back(std::make_unique<LastView>(reference));
+  const RunSummary part = run_simulation(first_part, first, observers);
+  REQUIRE(part.steps == 30);
+  REQUIRE(first.events().size() >= 2);
+
+  FvmSimulation resumed(scene);  // starts on the first window ...
+  resumed.restore(snapshot_of(first, part.time, part.steps, reference));
+  // ... and continues on the saved one.
+  CHECK(resumed.solver().geometry().nx == first.solver().geometry().nx);
+  CHECK(resumed.growth()->window() == first.growth()->window());
+  REQUIRE(run_simulation(scene, resumed, {}, RunStart{part.time, part.steps, reference})
+              .outcome.completed);
+  FvmSimulation uninterrupted(scene);
+  REQUIRE(run_simulation(scene, uninterrupted, {}).outcome.completed);
+  REQUIRE(resumed.growth()->window() == uninterrupted.growth()->window());
+  CHECK(resumed.solver().conserved().density == uninterrupted.solver().conserved().density);
+  CHECK(resumed.solver().conserved().energy == uninterrupted.solver().conserved().energy);
 }

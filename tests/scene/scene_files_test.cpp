@@ -85,3 +85,21 @@ TEST_CASE("the paper's blasts (Table 1)", "[scene][files]") {
   CHECK(ten.regions.at(0).radius == 0.372);
   CHECK(ten.regions.at(0).state.pressure == 1.224e14);
 }
+
+TEST_CASE("the paper's blasts run as its baselines: Eq. 25 and the growing domain",
+          "[scene][files]") {
+  for (const char* name : {"blast-1kt-fvm", "blast-1kt-sph", "blast-10kt-fvm", "blast-10kt-sph"}) {
+    INFO(name);
+    const Scene s = shipped(name);
+    const bool ten = std::string(name).starts_with("blast-10kt");
+    CHECK(s.timestep.rule == TimestepRule::paper);
+    CHECK(s.timestep.dt_initial == (ten ? 3.125e-11 : 6.25e-11));  // sec. 5
+    CHECK(s.timestep.schedule_end == 18e-6);
+    CHECK(s.growth.enabled);
+    CHECK(s.growth.initial_size == 10.0);  // sec. 5.1
+    CHECK(s.growth.increments == std::vector{5.0, 10.0, 25.0});
+    CHECK(s.growth.limits == std::vector{50.0, 100.0});
+    CHECK(s.output.times == std::vector{18e-6, 100e-6, 225e-6, 631e-6, 1e-3});
+    CHECK(s.domain.symmetry == DomainSymmetry::none);  // full domain unless asked
+  }
+}
