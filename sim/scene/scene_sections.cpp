@@ -133,7 +133,9 @@ SectionSpec output_section() {
           {string_param("directory", "\"runs\"", "runs go to <directory>/<scene.name>/"),
            real_param("interval", k_unset, k_time, "output every this much simulated time",
                       greater_than(0.0)),
-           real_list_param("times", "[]", k_time, "output at these times (sorted)",
+           real_list_param("times", "[]", k_time,
+                           "also output at these times (e.g. the paper's 18e-6, 100e-6, 225e-6, "
+                           "631e-6, 1e-3); steps are clipped to land on them exactly",
                            greater_than(0.0, "<= [time] end")),
            boolean_param("progress", "true", "a progress / ETA line on stderr")},
           {}};
