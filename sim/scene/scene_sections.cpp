@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "domain/growth_params.hpp"
 #include "fvm/fvm_params.hpp"
 #include "io/state_params.hpp"
 #include "scene/param_spec.hpp"
 #include "scene/render_params.hpp"
 #include "hybrid/hybrid_params.hpp"
 #include "sph/sph_params.hpp"
+#include "timestep/timestep_params.hpp"
 
 namespace blast {
 namespace {
@@ -53,7 +55,14 @@ SectionSpec domain_section() {
        string_param("boundary_y_low", k_unset, side_doc, kinds,
                     rule_only("periodic on both y sides")),
        string_param("boundary_y_high", k_unset, side_doc, kinds,
-                    rule_only("periodic on both y sides"))},
+                    rule_only("periodic on both y sides")),
+       string_param("symmetry", "\"none\"",
+                    "none: the whole domain; quadrant: only x >= cx, y >= cy of a blast centred "
+                    "in the domain, reflecting walls on the two mirror planes through the centre",
+                    {"none", "quadrant"},
+                    rule_only("quadrant: even cell counts, the same boundary on opposite sides "
+                              "(not periodic), regions mirror-symmetric about the centre, no "
+                              "velocities"))},
       {}};
 }
 
@@ -124,7 +133,9 @@ SectionSpec output_section() {
           {string_param("directory", "\"runs\"", "runs go to <directory>/<scene.name>/"),
            real_param("interval", k_unset, k_time, "output every this much simulated time",
                       greater_than(0.0)),
-           real_list_param("times", "[]", k_time, "output at these times (sorted)",
+           real_list_param("times", "[]", k_time,
+                           "also output at these times (e.g. the paper's 18e-6, 100e-6, 225e-6, "
+                           "631e-6, 1e-3); steps are clipped to land on them exactly",
                            greater_than(0.0, "<= [time] end")),
            boolean_param("progress", "true", "a progress / ETA line on stderr")},
           {}};
@@ -159,8 +170,8 @@ SectionSpec reference_section() {
 
 const std::vector<SectionSpec>& scene_sections() {
   static const std::vector<SectionSpec> sections{
-      scene_section(),  domain_section(),    gas_section(),    ambient_section(), region_section(),
-      fvm_section(),    sph_section(), hybrid_section(),       time_section(),   output_section(),  probes_section(),
+      scene_section(),  domain_section(),    domain_growth_section(), gas_section(),    ambient_section(), region_section(),
+      fvm_section(),    sph_section(), hybrid_section(),       time_section(),   timestep_section(), output_section(),  probes_section(),
       states_section(), reference_section(), render_section(), lineout_section()};
   return sections;
 }
