@@ -1,0 +1,62 @@
+// See study_params.hpp. Keys documented here are the reference for study files (README,
+// "Accuracy and cost studies").
+#include "study/study_params.hpp"
+
+namespace blast {
+
+const SectionSpec& study_section() {
+  static const SectionSpec spec{
+      "study",
+      "What the study sweeps and what it compares with.",
+      false,
+      {
+          string_param("name", k_required, "output folder: <output>/<name>/",
+                       {}, rule_only("only A-Z a-z 0-9 . _ -")),
+          string_param("description", "\"\"", "one line describing the study"),
+          string_param("scene", k_required,
+                       "the base scene, relative to the study file; it must have an answer "
+                       "([reference] kind, or reference = \"radial\")"),
+          // Lists of strings: read by the parser itself (ParamType has no string list).
+          string_param("methods", k_required, "list of methods swept: fvm, sph, hybrid"),
+          real_list_param("resolutions", k_required, "length [m]",
+                          "[domain] cell_size of the points; SPH: also the particle spacing; "
+                          "hybrid: the FVM cells (particles at cell_size / beta)",
+                          greater_than(0.0)),
+          string_param("set", "[]", "list of scene overrides for every point, as blast run --set"),
+          string_param("reference", "\"scene\"",
+                       "scene: the scene's [reference] (exact Riemann, Sedov-Taylor); radial: the "
+                       "1D cylindrical solver on radial_cells cells",
+                       {"scene", "radial"}),
+          string_param("error", k_unset,
+                       "the error plotted and fitted: density_l1, shock_radius, profile_l1; "
+                       "default density_l1 for riemann, profile_l1 otherwise",
+                       {"density_l1", "shock_radius", "profile_l1"}),
+          integer_param("radial_cells", "20000", "cells",
+                        "cells of the radial reference between the centre and the farthest "
+                        "corner", at_least(100)),
+          real_param("point_wall_limit", k_unset, "time [s]",
+                     "a point still running after this wall time is stopped and recorded as "
+                     "such", greater_than(0.0)),
+          string_param("output", "\"runs/studies\"", "the study goes to <output>/<name>/"),
+      },
+      {}};
+  return spec;
+}
+
+const SectionSpec& study_axis_section() {
+  static const SectionSpec spec{
+      "axis",
+      "A further axis, any number: a scene key and its values (all combinations are run).",
+      true,
+      {
+          string_param("key", k_required, "a scene key as for --set: section.key",
+                       {}, rule_only("section.key")),
+          real_list_param("values", k_required, "the key's",
+                          "the values, TOML of the key's type (numbers, strings, booleans)"),
+          string_param("methods", "[]", "list of methods the axis applies to; [] all"),
+      },
+      {}};
+  return spec;
+}
+
+}  // namespace blast
