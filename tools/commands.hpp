@@ -20,6 +20,10 @@ void add_replay_command(CLI::App& app, int& exit_code);
 /// when ffmpeg is missing).
 void add_animate_command(CLI::App& app, int& exit_code);
 
+/// Adds `blast study STUDY.toml [--output DIR] [--list]`: accuracy against cost (study.csv,
+/// study.md, study.png); exit code 2 for a bad study file, 4 when interrupted.
+void add_study_command(CLI::App& app, int& exit_code);
+
 /// Adds `blast scene-help [--markdown]`.
 void add_scene_help_command(CLI::App& app);
 

@@ -59,7 +59,8 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
                    : (v - y_range.low) / (y_range.high - y_range.low);
   };
   // 2.
-  const std::vector<Tick> x_ticks = linear_ticks(r.x_min, r.x_max, 7);
+  const std::vector<Tick> x_ticks =
+      r.log_x ? log_ticks(r.x_min, r.x_max, 7) : linear_ticks(r.x_min, r.x_max, 7);
   const std::vector<Tick> y_ticks = r.log_y ? log_ticks(y_range.low, y_range.high, 6)
                                             : linear_ticks(y_range.low, y_range.high, 6);
   int y_label_width = 0;
@@ -72,7 +73,11 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
   const int bottom = tick + 3 + font.line_height() + pad + font.line_height() + pad;
   const PixelRect plot{left, top, std::max(1, r.width - left - right),
                        std::max(1, r.height - top - bottom)};
-  auto px = [&](double x) { return plot.x + (x - r.x_min) / (r.x_max - r.x_min) * plot.width; };
+  auto px = [&](double x) {
+    const double f = r.log_x ? std::log(x / r.x_min) / std::log(r.x_max / r.x_min)
+                             : (x - r.x_min) / (r.x_max - r.x_min);
+    return plot.x + f * plot.width;
+  };
   auto py = [&](double v) { return plot.y + (1.0 - y_position(v)) * plot.height; };
 
   // 3. Grid.
@@ -98,7 +103,7 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
     };
     for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
       const double v = s.y[k];
-      if (!std::isfinite(v) || (r.log_y && !(v > 0.0))) {
+      if (!std::isfinite(v) || (r.log_y && !(v > 0.0)) || (r.log_x && !(s.x[k] > 0.0))) {
         flush();  // a gap in the line
         continue;
       }

@@ -27,6 +27,7 @@ struct PlotRequest {
   int width = 800, height = 500;
   std::string title, x_label, y_label;
   bool log_y = false;
+  bool log_x = false;  ///< logarithmic x axis (0 < x_min < x_max); points with x <= 0 are gaps
   double x_min = 0.0, x_max = 1.0;
   std::vector<PlotSeries> series;
 };

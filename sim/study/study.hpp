@@ -4,6 +4,7 @@
 // parsing the scene with its overrides before anything runs.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,13 +41,29 @@ struct Study {
   std::string scene_path;   ///< the base scene, resolved against the study file's folder
   std::vector<Method> methods;
   std::vector<double> resolutions;  ///< [domain] cell_size of the points (see study_points)
+  /// Per-method resolutions ([study] sph_resolutions, ...) that replace `resolutions` for that
+  /// method: SPH costs far more per element than the FVM, so it gets coarser points.
+  std::map<Method, std::vector<double>> method_resolutions;
   std::vector<std::string> overrides;  ///< --set overrides of every point, before the axes'
   std::vector<StudyAxis> axes;
   StudyReference reference = StudyReference::scene;
   StudyError error = StudyError::density_l1;
   int radial_cells = 20000;             ///< cells of the radial reference on [0, outer radius]
+  /// OpenMP threads of every point. One by default: on a shared or loaded machine the barrier
+  /// waits of small parallel loops dominate a 2-thread run's wall time (measured: 0.03 s on one
+  /// thread against 0.3-2 s on two for the same 1,600-cell Sod run), so the study would time
+  /// the scheduler, not the method.
+  int threads = 1;
+  /// Each point runs this many times; the fastest run's costs are kept (the results are the
+  /// same every time), which takes out some of the noise of a shared machine.
+  int repeats = 1;
   std::optional<double> point_wall_limit;  ///< s: a point still running after this is stopped
   std::string output_directory = "runs/studies";
+  /// Shock tubes: the strip across the tube is this many cells (or particles) wide at every
+  /// resolution, so that the cost grows as in 1D; unset: the base scene's extent.
+  std::optional<int> tube_rows;
+  std::string tube_axis;        ///< "y" for a tube along x, "x" for one along y
+  double tube_low = 0.0;        ///< the strip's lower edge (from the base scene)
   /// "file:line" of the keys whose values become overrides, so that a point whose scene does
   /// not parse is reported at the study line that made it.
   std::string set_location, resolutions_location;
@@ -64,6 +81,9 @@ struct StudyPoint {
 /// Reads and validates the study file. Throws SceneError (each problem "file:line: [section]
 /// ...") for a bad study file, and for a point whose scene does not parse.
 Study load_study(const std::string& path);
+
+/// The resolutions of `method`: its own list if the study gives one, else `resolutions`.
+[[nodiscard]] const std::vector<double>& resolutions_of(const Study& study, Method method);
 
 /// The points: methods x resolutions x the values of every axis that applies to the method.
 /// The resolution sets [domain] cell_size; for SPH also [sph] particle_spacing (the particles

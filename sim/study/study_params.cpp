@@ -22,6 +22,13 @@ const SectionSpec& study_section() {
                           "[domain] cell_size of the points; SPH: also the particle spacing; "
                           "hybrid: the FVM cells (particles at cell_size / beta)",
                           greater_than(0.0)),
+          real_list_param("fvm_resolutions", k_unset, "length [m]",
+                          "replaces resolutions for the FVM", greater_than(0.0)),
+          real_list_param("sph_resolutions", k_unset, "length [m]",
+                          "replaces resolutions for SPH (it costs more per element)",
+                          greater_than(0.0)),
+          real_list_param("hybrid_resolutions", k_unset, "length [m]",
+                          "replaces resolutions for the hybrid", greater_than(0.0)),
           string_param("set", "[]", "list of scene overrides for every point, as blast run --set"),
           string_param("reference", "\"scene\"",
                        "scene: the scene's [reference] (exact Riemann, Sedov-Taylor); radial: the "
@@ -34,9 +41,18 @@ const SectionSpec& study_section() {
           integer_param("radial_cells", "20000", "cells",
                         "cells of the radial reference between the centre and the farthest "
                         "corner", at_least(100)),
+          integer_param("threads", "1", "-",
+                        "OpenMP threads of every point (1: timings of the method, not of a "
+                        "loaded machine's scheduler)", at_least(1)),
+          integer_param("repeats", "1", "-",
+                        "runs of each point; the fastest run's costs are kept", at_least(1)),
           real_param("point_wall_limit", k_unset, "time [s]",
                      "a point still running after this wall time is stopped and recorded as "
                      "such", greater_than(0.0)),
+          integer_param("tube_rows", k_unset, "cells",
+                        "shock tubes: the strip across the tube is this many cells (particles) "
+                        "wide at every resolution, so that the cost grows as in 1D; the FVM "
+                        "needs >= 4", at_least(1)),
           string_param("output", "\"runs/studies\"", "the study goes to <output>/<name>/"),
       },
       {}};

@@ -118,6 +118,13 @@ void read_study_section(const toml::table& root, const std::string& source, Stud
     in.problem("resolutions", "resolutions must hold at least one cell size");
   }
   study.resolutions_location = location_of(table, "resolutions", source);
+  for (Method m : {Method::fvm, Method::sph, Method::hybrid}) {
+    const std::string key = std::string(method_name(m)) + "_resolutions";
+    if (!in.given(key)) continue;
+    std::vector<double> list = in.real_list(key);
+    if (in.valid(key) && list.empty()) in.problem(key, key + " must hold at least one cell size");
+    study.method_resolutions[m] = std::move(list);
+  }
   study.overrides = string_list(table, in, "set", false);
   study.set_location = location_of(table, "set", source);
   study.reference = in.string("reference") == "radial" ? StudyReference::radial
@@ -129,8 +136,11 @@ void read_study_section(const toml::table& root, const std::string& source, Stud
                                           : StudyError::density_l1;
   }
   study.radial_cells = in.small_integer("radial_cells");
+  study.threads = in.small_integer("threads");
+  study.repeats = in.small_integer("repeats");
   study.point_wall_limit = in.optional_real("point_wall_limit");
   study.output_directory = in.string("output");
+  if (in.given("tube_rows")) study.tube_rows = in.small_integer("tube_rows");
 }
 
 void read_axes(const toml::table& root, const std::string& source, Study& study,
@@ -253,6 +263,21 @@ Study load_study(const std::string& path) {
   if (!log.empty()) throw SceneError(log.problems());
   // The error measure follows the reference unless the study chose one.
   const toml::table* table = root["study"].as_table();
+  if (study.tube_rows) {
+    try {
+      const Scene base = load_scene(study.scene_path, study.overrides);
+      if (base.reference.kind != ReferenceKind::riemann) {
+        log.add(location_of(table, "tube_rows", path) +
+                ": [study] tube_rows is for shock tubes (a scene with [reference] kind = "
+                "\"riemann\")");
+      }
+      const bool along_x = base.reference.direction == "x";
+      study.tube_axis = along_x ? "y" : "x";
+      study.tube_low = along_x ? base.domain.y_min : base.domain.x_min;
+    } catch (const SceneError&) {
+      // reported by check_points with the point that fails
+    }
+  }
   if (!table->contains("error")) {
     study.error = StudyError::profile_l1;
     if (study.reference == StudyReference::scene) {

@@ -8,6 +8,11 @@
 
 namespace blast {
 
+const std::vector<double>& resolutions_of(const Study& study, Method method) {
+  auto it = study.method_resolutions.find(method);
+  return it != study.method_resolutions.end() ? it->second : study.resolutions;
+}
+
 std::vector<StudyPoint> study_points(const Study& study) {
   std::vector<StudyPoint> points;
   for (Method method : study.methods) {
@@ -19,7 +24,7 @@ std::vector<StudyPoint> study_points(const Study& study) {
         axes.push_back(&axis);
       }
     }
-    for (double resolution : study.resolutions) {
+    for (double resolution : resolutions_of(study, method)) {
       std::vector<std::size_t> choice(axes.size(), 0);
       while (true) {
         StudyPoint p;
@@ -28,6 +33,11 @@ std::vector<StudyPoint> study_points(const Study& study) {
         p.overrides = study.overrides;
         p.overrides.push_back("scene.method=" + toml_quote(method_name(method)));
         p.overrides.push_back("domain.cell_size=" + toml_real(resolution));
+        if (study.tube_rows && !study.tube_axis.empty()) {
+          p.overrides.push_back("domain." + study.tube_axis + "=[" + toml_real(study.tube_low) +
+                                ", " + toml_real(study.tube_low + *study.tube_rows * resolution) +
+                                "]");
+        }
         // The particles are an SPH run's resolution, also where the base scene sets them.
         if (method == Method::sph) p.overrides.push_back("sph.particle_spacing=" + toml_real(resolution));
         char dx[32];
