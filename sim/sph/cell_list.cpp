@@ -2,7 +2,9 @@
 #include "sph/cell_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 #include <stdexcept>
 
 namespace blast::sph {
@@ -17,6 +19,13 @@ void CellList::build(const double* x, const double* y, std::size_t n, double cel
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   double y_min = x_min, y_max = x_max;
   for (std::size_t k = 0; k < n; ++k) {
+    // A NaN coordinate would pass every bound check of cell_coordinate and index far outside
+    // the cells (a crash, not a message): stop with the particle instead.
+    if (!std::isfinite(x[k]) || !std::isfinite(y[k])) {
+      throw std::domain_error("cell list: particle " + std::to_string(k) +
+                              " has a non-finite position (" + std::to_string(x[k]) + ", " +
+                              std::to_string(y[k]) + ")");
+    }
     x_min = std::min(x_min, x[k]), x_max = std::max(x_max, x[k]);
     y_min = std::min(y_min, y[k]), y_max = std::max(y_max, y[k]);
   }

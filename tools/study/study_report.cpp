@@ -183,6 +183,22 @@ std::string study_markdown(const Study& study, const StudyResults& results,
         << number(error[k], "%.3g") << "\n";
   }
 
+  // A hybrid that never flagged a cell ran as the FVM: say so, its points are not the coupling's.
+  for (const StudyCurve& c : study_curves(results)) {
+    const auto& first = results.points[c.members.front()].point;
+    if (first.method != Method::hybrid) continue;
+    bool any_ok = false, any_particles = false;
+    for (std::size_t k : c.members) {
+      any_ok = any_ok || results.points[k].ok();
+      any_particles = any_particles || results.points[k].particles_max > 0;
+    }
+    if (any_ok && !any_particles) {
+      out << "\n**Note:** `" << c.label << "` never flagged a cell (no particle at any point): "
+          << "those points are FVM runs with the hybrid's bookkeeping, not the coupling. Lower "
+             "the [hybrid] thresholds (an [[axis]]) to exercise it.\n";
+    }
+  }
+
   std::vector<const PointResult*> failed;
   for (const auto& r : results.points) {
     if (!r.ok()) failed.push_back(&r);

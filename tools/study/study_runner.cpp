@@ -149,10 +149,15 @@ Run run_once(const Study& study, const Scene& scene, const StudyPoint& point) {
     Watchdog watchdog(study.point_wall_limit);
     try {
       run.simulation = make_simulation(scene);
-      run.summary = run_simulation(scene, *run.simulation, observers);
     } catch (const std::exception& e) {
       result.status = std::string("failed: set-up: ") + e.what();
     }
+    if (run.simulation) try {
+        run.summary = run_simulation(scene, *run.simulation, observers);
+      } catch (const std::exception& e) {
+        // The run loop reports non-physical states itself; this is what escaped it.
+        result.status = std::string("failed: during the run: ") + e.what();
+      }
     watchdog.cancel();
     result.cost = meter.finish();
     if (result.ok() && run.summary.outcome.interrupted) {
