@@ -23,3 +23,10 @@ add_test(NAME readme.scene_reference
          COMMAND ${CMAKE_COMMAND} -DBLAST=$<TARGET_FILE:blast> -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_reference.cmake)
 set_tests_properties(readme.scene_reference PROPERTIES LABELS tools)
+
+# `blast study`: tiny studies run end to end, and the study file's error messages.
+blast_add_test(test_study tools study_test.cpp)
+target_link_libraries(test_study PRIVATE blast_render)
+target_compile_definitions(test_study PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
+add_dependencies(test_study blast)
+blast_add_test(test_study_analysis unit study_analysis_test.cpp)

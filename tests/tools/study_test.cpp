@@ -1,0 +1,232 @@
+// `blast study` as a user meets it: a tiny study's files and their contents, convergence of the
+// FVM on Sod, a failing point that does not stop the study, and study-file errors that name the
+// file, the line and the key.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <map>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+#include "render/png_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+Result run_blast(const std::string& arguments) {
+  const std::string command =
+      "cd '" BLAST_SOURCE_DIR "' && '" BLAST_EXECUTABLE "' " + arguments + " 2>&1";
+  Result result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("blast-study-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_study(const fs::path& dir, const std::string& text) {
+  const fs::path path = dir / "study.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// study.csv as rows of fields keyed by the header (no quoted commas in these studies).
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
+  std::istringstream in(read(path));
+  auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    std::string f;
+    while (std::getline(s, f, ',')) fields.push_back(f);
+    if (!line.empty() && line.back() == ',') fields.emplace_back();
+    return fields;
+  };
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto fields = split(line);
+    REQUIRE(fields.size() == header.size());
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < header.size(); ++k) row[header[k]] = fields[k];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+const std::string k_sod = "scene = \"" BLAST_SOURCE_DIR "/scenes/sod-x.toml\"\n";
+
+}  // namespace
+
+TEST_CASE("a tiny study writes study.csv, study.md and study.png with sane contents",
+          "[study]") {
+  const fs::path dir = fresh_directory("tiny");
+  const fs::path study = write_study(dir, "[study]\nname = \"tiny\"\n" + k_sod +
+                                              "methods = [\"fvm\"]\n"
+                                              "resolutions = [0.02, 0.01]\n"
+                                              "tube_rows = 4\n");
+  const Result r = run_blast("study " + study.string() + " --output " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Contains("[1/2] fvm dx=0.02") && Catch::Contains("[2/2] fvm dx=0.01"));
+  const fs::path out = dir / "tiny";
+  const auto rows = read_csv(out / "study.csv");
+  REQUIRE(rows.size() == 2);
+  const long cells[] = {50 * 4, 100 * 4};  // sod-x is 1 long; tube_rows = 4 across
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& row = rows[k];
+    CHECK(row.at("method") == "fvm");
+    CHECK(row.at("status") == "ok");
+    CHECK(std::stod(row.at("wall_s")) > 0.0);
+    CHECK(std::stod(row.at("cpu_s")) > 0.0);
+    CHECK(std::stod(row.at("peak_rss_mib")) > 1.0);
+    CHECK(std::stol(row.at("steps")) > 10);
+    CHECK(std::stol(row.at("cells")) == cells[k]);
+    CHECK(std::stol(row.at("particles_max")) == 0);
+    CHECK(std::stod(row.at("time")) == Approx(0.2));
+    const double l1 = std::stod(row.at("density_l1"));
+    CHECK(l1 > 0.0);
+    CHECK(l1 < 0.05);  // Sod at 50 cells: about 1e-2
+    CHECK(row.at("profile_l1").empty());
+  }
+  const std::string md = read(out / "study.md");
+  CHECK_THAT(md, Catch::Contains("| fvm | 0.02 |") && Catch::Contains("| fvm | 0.01 |") &&
+                     Catch::Contains("## Measured convergence order") &&
+                     Catch::Contains("| fvm | 2 |") && Catch::Contains("## Pareto front") &&
+                     Catch::Contains("](study.png)"));
+  const blast::render::PngFile png = blast::render::read_png(out / "study.png");
+  CHECK(png.image.width() == 900);
+  CHECK(png.image.height() == 600);
+  REQUIRE(png.find_text("study"));
+  CHECK(*png.find_text("study") == "tiny");
+  // The FVM curve is drawn in its colour.
+  std::size_t fvm_pixels = 0;
+  for (int y = 0; y < png.image.height(); ++y) {
+    for (int x = 0; x < png.image.width(); ++x) {
+      fvm_pixels += png.image.at(x, y) == blast::render::Rgba{31, 119, 180, 255} ? 1 : 0;
+    }
+  }
+  CHECK(fvm_pixels > 50);
+}
+
+TEST_CASE("the FVM's Sod error falls with the cell size in a tiny study", "[study]") {
+  const fs::path dir = fresh_directory("converge");
+  const fs::path study = write_study(dir, "[study]\nname = \"converge\"\n" + k_sod +
+                                              "methods = [\"fvm\"]\n"
+                                              "resolutions = [0.02, 0.01, 0.005]\n"
+                                              "tube_rows = 4\n");
+  const Result r = run_blast("study " + study.string() + " --output " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = read_csv(dir / "converge" / "study.csv");
+  REQUIRE(rows.size() == 3);
+  std::vector<double> l1;
+  for (const auto& row : rows) l1.push_back(std::stod(row.at("density_l1")));
+  INFO("L1: " << l1[0] << ", " << l1[1] << ", " << l1[2]);
+  // Near first order at the discontinuities: each halving of the cells cuts the error by ~1.9.
+  CHECK(l1[1] < l1[0] / 1.5);
+  CHECK(l1[2] < l1[1] / 1.5);
+}
+
+TEST_CASE("a point that fails is recorded and the study goes on", "[study]") {
+  const fs::path dir = fresh_directory("failing");
+  const fs::path study = write_study(dir, "[study]\nname = \"failing\"\n" + k_sod +
+                                              "methods = [\"fvm\"]\n"
+                                              "resolutions = [0.02]\n"
+                                              "tube_rows = 4\n"
+                                              "[[axis]]\n"
+                                              "key = \"time.max_steps\"\n"
+                                              "values = [3, 100000]\n");
+  const Result r = run_blast("study " + study.string() + " --output " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = read_csv(dir / "failing" / "study.csv");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].at("time.max_steps") == "3");
+  CHECK_THAT(rows[0].at("status"), Catch::StartsWith("failed: stopped at step 3"));
+  CHECK(rows[0].at("density_l1").empty());
+  CHECK(rows[1].at("status") == "ok");
+  CHECK(!rows[1].at("density_l1").empty());
+  CHECK_THAT(read(dir / "failing" / "study.md"),
+             Catch::Contains("## Points that did not complete") &&
+                 Catch::Contains("fvm dx=0.02 time.max_steps=3: failed"));
+}
+
+TEST_CASE("study file errors name the file, the line and the key", "[study]") {
+  const fs::path dir = fresh_directory("errors");
+  SECTION("an unknown key") {
+    const fs::path study = write_study(dir, "[study]\nname = \"bad\"\n" + k_sod +
+                                                "methods = [\"fvm\"]\n"
+                                                "resolutons = [0.02]\n");
+    const Result r = run_blast("study " + study.string());
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains(study.string() +
+                                         ":5: [study] unknown key 'resolutons' (did you mean "
+                                         "'resolutions'?)"));
+  }
+  SECTION("an unknown method") {
+    const fs::path study = write_study(dir, "[study]\nname = \"bad\"\n" + k_sod +
+                                                "methods = [\"fvm\", \"spg\"]\n"
+                                                "resolutions = [0.02]\n");
+    const Result r = run_blast("study " + study.string());
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains(study.string() + ":4: [study] methods: unknown method "
+                                                          "\"spg\""));
+  }
+  SECTION("an axis value the scene rejects, at the axis's line") {
+    const fs::path study = write_study(dir, "[study]\nname = \"bad\"\n" + k_sod +
+                                                "methods = [\"fvm\"]\n"
+                                                "resolutions = [0.02]\n"
+                                                "tube_rows = 4\n"
+                                                "[[axis]]\n"
+                                                "key = \"fvm.limiter\"\n"
+                                                "values = [\"mc\", \"superbee\"]\n");
+    const Result r = run_blast("study " + study.string());
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains(study.string() + ":9: point fvm dx=0.02 "
+                                                          "fvm.limiter=\"superbee\": --set "
+                                                          "fvm.limiter=\"superbee\": [fvm]"));
+    CHECK_THAT(r.output, !Catch::Contains("fvm.limiter=\"mc\":"));
+  }
+  SECTION("an axis key the scene does not know") {
+    const fs::path study = write_study(dir, "[study]\nname = \"bad\"\n" + k_sod +
+                                                "methods = [\"fvm\"]\n"
+                                                "resolutions = [0.02]\n"
+                                                "tube_rows = 4\n"
+                                                "[[axis]]\n"
+                                                "key = \"fvm.limitr\"\n"
+                                                "values = [\"mc\"]\n");
+    const Result r = run_blast("study " + study.string());
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains(study.string() + ":9: point") &&
+                             Catch::Contains("unknown key 'limitr' (did you mean 'limiter'?)"));
+  }
+}
