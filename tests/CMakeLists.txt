@@ -4,8 +4,16 @@ include(Catch)
 add_library(blast_test_main OBJECT test_main.cpp)
 target_link_libraries(blast_test_main PUBLIC Catch2::Catch2)
 
+# The executables of the unit and stability tests, for the sanitizer pass of CI
+# (`cmake --build build-sanitize --target unit_and_stability_tests`, tools/setup.sh sanitize):
+# it builds these alone, and a new test of either label joins it without a list to update.
+add_custom_target(unit_and_stability_tests)
+
 # blast_add_test(NAME LABEL sources...): one executable, each TEST_CASE a CTest test.
 function(blast_add_test name label)
+  if(label STREQUAL "unit" OR label STREQUAL "stability")
+    add_dependencies(unit_and_stability_tests ${name})
+  endif()
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:blast_test_main>)
   target_link_libraries(${name} PRIVATE blast_sim Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE BLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
