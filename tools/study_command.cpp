@@ -8,6 +8,7 @@
 #include "run/run_loop.hpp"
 #include "scene/scene_error.hpp"
 #include "study/study.hpp"
+#include "study/study_params.hpp"
 #include "study/study_report.hpp"
 #include "study/study_runner.hpp"
 
@@ -18,9 +19,18 @@ struct StudyOptions {
   std::string study_path;
   std::string output_root;
   bool list_only = false;
+  bool keys = false;
 };
 
 int study(const StudyOptions& options) {
+  if (options.keys) {
+    std::cout << study_reference_markdown();
+    return 0;
+  }
+  if (options.study_path.empty()) {
+    std::cerr << "error: give a study file (or --keys)\n";
+    return 2;
+  }
   Study study;
   try {
     study = load_study(options.study_path);
@@ -67,11 +77,11 @@ void add_study_command(CLI::App& app, int& exit_code) {
                                   "table and a plot");
   command->add_option("study", options->study_path, "Study file (TOML), e.g. "
                                                     "scenes/studies/sod-cost.toml")
-      ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--output", options->output_root,
                       "Folder for the study folder (default: the study's output)");
   command->add_flag("--list", options->list_only, "Print the points and exit");
+  command->add_flag("--keys", options->keys, "Print every study-file key (Markdown tables)");
   command->callback([options, &exit_code] { exit_code = study(*options); });
 }
 

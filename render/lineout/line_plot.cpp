@@ -158,7 +158,10 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
     const int row = font.line_height() + 2;
     const int width = pad + sample + pad + widest + pad;
     const int height = pad + static_cast<int>(shown.size()) * row;
-    const PixelRect box{plot.x + plot.width - width - pad, plot.y + pad, width, height};
+    const PixelRect box =
+        r.legend == LegendCorner::top_right
+            ? PixelRect{plot.x + plot.width - width - pad, plot.y + pad, width, height}
+            : PixelRect{plot.x + pad, plot.y + plot.height - height - pad, width, height};
     image.fill(box, k_paper);
     image.fill({box.x, box.y, box.width, 1}, k_grid);
     image.fill({box.x, box.y + box.height, box.width, 1}, k_grid);

@@ -102,6 +102,19 @@ ParamSpec real_list_param(std::string key, std::string default_text, std::string
                     std::move(doc), std::move(constraint));
 }
 
+ParamSpec string_list_param(std::string key, std::string default_text, std::string doc,
+                            Words allowed) {
+  ParamSpec p = make_param(std::move(key), ParamType::string_list, std::move(default_text), "-",
+                           std::move(doc), {});
+  p.allowed = std::move(allowed);
+  return p;
+}
+
+ParamSpec value_list_param(std::string key, std::string default_text, std::string doc) {
+  return make_param(std::move(key), ParamType::value_list, std::move(default_text), "-",
+                    std::move(doc), {});
+}
+
 std::string ParamSpec::type_name() const {
   switch (type) {
     case ParamType::real:
@@ -116,6 +129,10 @@ std::string ParamSpec::type_name() const {
       return "real[" + std::to_string(length) + "]";
     case ParamType::real_list:
       return "real list";
+    case ParamType::string_list:
+      return "string list";
+    case ParamType::value_list:
+      return "list";
   }
   return "?";
 }
@@ -134,6 +151,10 @@ std::string ParamSpec::expected_text() const {
       return "an array of " + std::to_string(length) + " real numbers";
     case ParamType::real_list:
       return "an array of real numbers";
+    case ParamType::string_list:
+      return "an array of strings";
+    case ParamType::value_list:
+      return "an array of values";
   }
   return "?";
 }

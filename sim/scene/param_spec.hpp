@@ -18,6 +18,8 @@ enum class ParamType {
   string,      ///< text, optionally restricted to ParamSpec::allowed
   real_array,  ///< exactly ParamSpec::length real numbers
   real_list,   ///< any number of real numbers
+  string_list, ///< any number of strings (read by the section's own reader, e.g. the study's)
+  value_list,  ///< any number of TOML values of one scene key's type (a study's [[axis]])
 };
 
 /// One end of an admissible interval: value < x (or <=).
@@ -83,6 +85,9 @@ ParamSpec real_array_param(std::string key, std::size_t length, std::string defa
                            Words only_for = {});
 ParamSpec real_list_param(std::string key, std::string default_text, std::string unit,
                           std::string doc, Constraint constraint = {});
+ParamSpec string_list_param(std::string key, std::string default_text, std::string doc,
+                            Words allowed = {});
+ParamSpec value_list_param(std::string key, std::string default_text, std::string doc);
 
 struct SectionSpec {
   std::string name;  ///< the TOML table name: [name], or [[name]] for arrays of tables

@@ -85,8 +85,15 @@ std::string scene_reference_text() {
 }
 
 std::string scene_reference_markdown() {
-  std::string out = std::string(k_units_note) + "\n";
-  for (const auto& s : scene_sections()) {
+  std::vector<const SectionSpec*> sections;
+  for (const auto& s : scene_sections()) sections.push_back(&s);
+  return std::string(k_units_note) + "\n" + sections_markdown(sections);
+}
+
+std::string sections_markdown(const std::vector<const SectionSpec*>& sections) {
+  std::string out;
+  for (const SectionSpec* section : sections) {
+    const SectionSpec& s = *section;
     out += "\n### `" + section_title(s) + "`\n\n" + s.doc + "\n\n";
     out += "| key | type | default | unit | allowed | description |\n";
     out += "|---|---|---|---|---|---|\n";

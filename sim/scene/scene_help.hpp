@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace blast {
 
@@ -11,5 +12,9 @@ std::string scene_reference_text();
 
 /// The same as one Markdown table per section.
 std::string scene_reference_markdown();
+
+struct SectionSpec;
+/// One Markdown table per section of `sections` (the study file's keys use it too).
+std::string sections_markdown(const std::vector<const SectionSpec*>& sections);
 
 }  // namespace blast

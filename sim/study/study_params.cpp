@@ -2,6 +2,8 @@
 // "Accuracy and cost studies").
 #include "study/study_params.hpp"
 
+#include "scene/scene_help.hpp"
+
 namespace blast {
 
 const SectionSpec& study_section() {
@@ -16,8 +18,8 @@ const SectionSpec& study_section() {
           string_param("scene", k_required,
                        "the base scene, relative to the study file; it must have an answer "
                        "([reference] kind, or reference = \"radial\")"),
-          // Lists of strings: read by the parser itself (ParamType has no string list).
-          string_param("methods", k_required, "list of methods swept: fvm, sph, hybrid"),
+          string_list_param("methods", k_required, "the methods swept",
+                            {"fvm", "sph", "hybrid"}),
           real_list_param("resolutions", k_required, "length [m]",
                           "[domain] cell_size of the points; SPH: also the particle spacing; "
                           "hybrid: the FVM cells (particles at cell_size / beta)",
@@ -29,7 +31,9 @@ const SectionSpec& study_section() {
                           greater_than(0.0)),
           real_list_param("hybrid_resolutions", k_unset, "length [m]",
                           "replaces resolutions for the hybrid", greater_than(0.0)),
-          string_param("set", "[]", "list of scene overrides for every point, as blast run --set"),
+          string_list_param("set", "[]",
+                            "scene overrides of every point, as blast run --set: "
+                            "[\"time.end=0.1\"]"),
           string_param("reference", "\"scene\"",
                        "scene: the scene's [reference] (exact Riemann, Sedov-Taylor); radial: the "
                        "1D cylindrical solver on radial_cells cells",
@@ -67,12 +71,17 @@ const SectionSpec& study_axis_section() {
       {
           string_param("key", k_required, "a scene key as for --set: section.key",
                        {}, rule_only("section.key")),
-          real_list_param("values", k_required, "the key's",
-                          "the values, TOML of the key's type (numbers, strings, booleans)"),
-          string_param("methods", "[]", "list of methods the axis applies to; [] all"),
+          value_list_param("values", k_required, "the values, of the key's type: [2, 4], "
+                                                 "[\"exact\", \"hllc\"]"),
+          string_list_param("methods", "[]", "the methods the axis applies to; []: all",
+                            {"fvm", "sph", "hybrid"}),
       },
       {}};
   return spec;
+}
+
+std::string study_reference_markdown() {
+  return sections_markdown({&study_section(), &study_axis_section()});
 }
 
 }  // namespace blast
