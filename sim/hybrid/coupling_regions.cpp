@@ -41,7 +41,13 @@ std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& set, int nx, in
   std::vector<std::uint8_t> complement(set.size());
   for (std::size_t k = 0; k < set.size(); ++k) complement[k] = set[k] ? 0 : 1;
   std::vector<std::uint8_t> grown = dilate(complement, nx, ny, width);
-  for (std::size_t k = 0; k < set.size(); ++k) grown[k] = grown[k] ? 0 : 1;
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * nx + i;
+      const bool near_edge = i < width || j < width || i >= nx - width || j >= ny - width;
+      grown[k] = grown[k] || near_edge ? 0 : 1;
+    }
+  }
   return grown;
 }
 
@@ -49,8 +55,10 @@ std::vector<std::int8_t> coupling_regions(const std::vector<std::uint8_t>& flags
                                           int active_width, int boundary_width, int gap_fill) {
   // Closing (dilation then erosion by gap_fill) fills the gaps of up to 2 gap_fill cells
   // between active patches, so that no ring of frozen particles appears inside the SPH region.
-  const std::vector<std::uint8_t> active =
-      erode(dilate(dilate(flags, nx, ny, active_width), nx, ny, gap_fill), nx, ny, gap_fill);
+  std::vector<std::uint8_t> active = dilate(flags, nx, ny, active_width);
+  const std::vector<std::uint8_t> closed =
+      erode(dilate(active, nx, ny, gap_fill), nx, ny, gap_fill);
+  for (std::size_t k = 0; k < active.size(); ++k) active[k] = active[k] || closed[k] ? 1 : 0;
   const std::vector<std::uint8_t> sph = dilate(active, nx, ny, boundary_width);
   std::vector<std::int8_t> region(flags.size());
   for (std::size_t k = 0; k < flags.size(); ++k) {

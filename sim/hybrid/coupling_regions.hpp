@@ -18,7 +18,9 @@ namespace blast::hybrid {
                                                int ny, int width);
 
 /// The cells of `set` whose whole (2 width + 1)^2 square lies in `set`; outside the grid counts
-/// as inside the set (a region touching the domain edge is not eaten from that side).
+/// as outside the set (so a closing never fills a hole that a wall bounds: across a reflecting
+/// wall it is a hole too). coupling_regions() adds the closing to the active set, so a region
+/// touching the domain edge is not eaten from that side.
 [[nodiscard]] std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& set, int nx, int ny,
                                               int width);
 

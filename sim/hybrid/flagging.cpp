@@ -25,8 +25,11 @@ std::vector<std::uint8_t> flag_cells(const GridGeometry& g, const PrimitiveField
         const double gy = (f[k + sy] - f[k - sy]) / (2.0 * g.dy);
         double magnitude = std::hypot(gx, gy);
         if (normalised) {
-          magnitude *= std::min(g.dx, g.dy) /
-                       std::max(std::abs(f[k]), criteria.reference[static_cast<std::size_t>(v)]);
+          double scale = std::max(std::abs(f[k]), criteria.reference[static_cast<std::size_t>(v)]);
+          if (v == 1 || v == 2) {  // velocities: also against the local sound speed
+            scale = std::max(scale, std::sqrt(criteria.gamma * q.pressure[k] / q.density[k]));
+          }
+          magnitude *= std::min(g.dx, g.dy) / scale;
         }
         flagged = magnitude > threshold;
       }

@@ -5,8 +5,11 @@
 // cells filled). Two kinds of threshold:
 //  - absolute: |grad q| > threshold_q, as the paper's code (24 for its dimensionless blast);
 //  - normalised: |grad q| dx / max(|q|, q_ref) > threshold_q, dimensionless, so that one
-//    threshold carries from one scene or unit system to another (the cell-to-cell jump relative
-//    to the local value; q_ref keeps it finite where q crosses zero, e.g. velocities).
+//    threshold carries from one scene or unit system to another: the cell-to-cell jump relative
+//    to the local value, or to the ambient gas's q_ref where the local value is smaller (the
+//    near-vacuum inside a blast, whose density falls smoothly by orders of magnitude, is not a
+//    wave SPH must resolve); velocities relative to max(|v|, local sound speed, q_ref) — a
+//    Mach-number jump, finite where v crosses zero.
 #pragma once
 
 #include <array>
@@ -25,6 +28,7 @@ struct FlagCriteria {
   ThresholdMode mode = ThresholdMode::normalised;
   std::array<double, 4> threshold{0.5, 0.5, 0.5, 0.5};
   std::array<double, 4> reference{1.0, 1.0, 1.0, 1.0};  ///< q_ref, normalised mode only
+  double gamma = 1.4;  ///< for the local sound speed of the normalised velocity criterion
 };
 
 /// 1 for every flagged interior cell, row-major [ny][nx]. Needs primitives with ghost cells.

@@ -16,7 +16,7 @@ const SectionSpec& hybrid_section() {
       {integer_param("beta", "4", "-", "FVM cell size / particle spacing (paper: 4)",
                      in_range({1.0, true}, {64.0, true})),
        string_param("threshold_mode", "\"normalised\"",
-                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: 1e-6 of the ambient density and pressure, the ambient sound speed for velocities); "
+                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: the ambient gas; velocities also against the local sound speed); "
                     "absolute: |grad q| (the paper's code)",
                     {"normalised", "absolute"}),
        real_param("density_threshold", "0.05", "-", "flag where the density gradient exceeds this"),

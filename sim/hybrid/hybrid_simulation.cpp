@@ -32,12 +32,12 @@ hybrid::FlagCriteria flag_criteria(const Scene& scene) {
                                                              : hybrid::ThresholdMode::normalised;
   c.threshold = {p.density_threshold, p.velocity_threshold, p.velocity_threshold,
                  p.pressure_threshold};
-  // Normalised thresholds: density and pressure relative to their local value (a floor of
-  // 1e-6 of the ambient keeps near-vacuum finite); velocities relative to the larger of the
-  // local speed and the ambient sound speed, since a velocity can cross zero.
+  // Normalised thresholds compare with the ambient gas where the local value is smaller (see
+  // flagging.hpp); velocities also with the local sound speed.
   const IdealGas gas{scene.gamma};
   const double sound = gas.sound_speed(scene.ambient.density, scene.ambient.pressure);
-  c.reference = {1e-6 * scene.ambient.density, sound, sound, 1e-6 * scene.ambient.pressure};
+  c.reference = {scene.ambient.density, sound, sound, scene.ambient.pressure};
+  c.gamma = scene.gamma;
   return c;
 }
 
@@ -182,7 +182,6 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
   sph::ParticleArrays& p = sph_ ? sph_->edit_particles() : fresh;
 
   std::vector<char> keep(p.size(), 0);
-  std::vector<char> occupied(new_region.size(), 0);
   long left_sph = 0;
   for (std::size_t n = 0; n < p.size(); ++n) {
     const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
@@ -197,20 +196,21 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
       continue;
     }
     keep[n] = 1;
-    occupied[static_cast<std::size_t>(cell)] = 1;
     if (p.region[n] == kBoundary) ++counters_.inflow;
     p.region[n] = kActive;
   }
   counters_.removed += left_sph;
   p.compact(keep, p.size());
 
-  // New particles on the lattice: the whole boundary ring, and every active cell without a
-  // particle (one that just joined the SPH region, or an active cell the gas emptied).
+  // New particles on the lattice: the whole boundary ring, and every cell that just became
+  // active. (An active cell the gas has emptied, as the centre of a blast, stays empty: a
+  // lattice of near-vacuum particles among the sparse old ones does not survive.)
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
       const bool boundary = new_region[c] == static_cast<std::int8_t>(CellRegion::sph_boundary);
-      if (!boundary && !(new_region[c] == kCellActive && !occupied[c])) continue;
+      const bool joined = new_region[c] == kCellActive && region_[c] != kCellActive;
+      if (!boundary && !joined) continue;
       const std::size_t first = p.size();
       for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
         const Primitive s = hybrid::interpolate_primitive(g, q, site[0], site[1]);
@@ -277,92 +277,117 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
   const hybrid::Deposit d =
       hybrid::deposit_particles(g, {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
                                     pr.data(), m.data(), e.data()},
-                                   deposit_wrap_);
+                                deposit_wrap_);
 
   ConservedFields& u = fvm_.conserved();
   // A cell takes the particles' values where their tent weights cover it (a full lattice gives
   // beta^2); cells the particles have left keep the FVM's values.
   const double covered = 0.25 * params_.beta * params_.beta;
-  Conserved fvm_sum{}, sph_sum{};
-  std::vector<std::size_t> cells;
+  std::vector<std::size_t> cells;          // grid index of each updated cell
+  std::vector<Conserved> fvm_state, sph_state;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
       if (region[c] != kCellActive || d.weight[c] < covered) continue;
       const std::size_t k = g.index(i, j);
       cells.push_back(k);
-      fvm_sum.density += u.density[k];
-      fvm_sum.momentum_x += u.momentum_x[k];
-      fvm_sum.momentum_y += u.momentum_y[k];
-      fvm_sum.energy += u.energy[k];
-      Conserved c_new;
+      fvm_state.push_back({u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
       if (conservative) {
-        c_new = {d.mass[c], d.momentum_x[c], d.momentum_y[c], d.energy[c]};
+        sph_state.push_back({d.mass[c], d.momentum_x[c], d.momentum_y[c], d.energy[c]});
       } else {
         const double w = d.weight[c];
-        c_new = fvm_.gas().to_conserved(
-            {d.density[c] / w, d.velocity_x[c] / w, d.velocity_y[c] / w, d.pressure[c] / w});
+        sph_state.push_back(fvm_.gas().to_conserved(
+            {d.density[c] / w, d.velocity_x[c] / w, d.velocity_y[c] / w, d.pressure[c] / w}));
       }
-      u.density[k] = c_new.density;
-      u.momentum_x[k] = c_new.momentum_x;
-      u.momentum_y[k] = c_new.momentum_y;
-      u.energy[k] = c_new.energy;
-      sph_sum.density += c_new.density;
-      sph_sum.momentum_x += c_new.momentum_x;
-      sph_sum.momentum_y += c_new.momentum_y;
-      sph_sum.energy += c_new.energy;
     }
   }
-  if (!conservative || cells.empty() || !(sph_sum.density > 0.0)) return;
-
-  // Match the FVM's budget of the active region (the FVM fluxes through its edge are the
-  // conservation law's word; SPH gives the shape inside): scale the mass, shift the velocity
-  // uniformly for the momentum, scale the internal energy for the energy.
-  const double mass_factor = fvm_sum.density / sph_sum.density;
-  const double shift_x = (fvm_sum.momentum_x - mass_factor * sph_sum.momentum_x) / fvm_sum.density;
-  const double shift_y = (fvm_sum.momentum_y - mass_factor * sph_sum.momentum_y) / fvm_sum.density;
-  double kinetic = 0.0, total = 0.0;
-  for (std::size_t k : cells) {
-    u.density[k] *= mass_factor;
-    u.momentum_x[k] *= mass_factor;
-    u.momentum_y[k] *= mass_factor;
-    u.energy[k] *= mass_factor;
-    const double vx_old = u.momentum_x[k] / u.density[k], vy_old = u.momentum_y[k] / u.density[k];
-    u.momentum_x[k] += u.density[k] * shift_x;
-    u.momentum_y[k] += u.density[k] * shift_y;
-    u.energy[k] += u.density[k] * (vx_old * shift_x + vy_old * shift_y +
-                                   0.5 * (shift_x * shift_x + shift_y * shift_y));
-    kinetic += 0.5 * (u.momentum_x[k] * u.momentum_x[k] + u.momentum_y[k] * u.momentum_y[k]) /
-               u.density[k];
-    total += u.energy[k];
+  std::vector<Conserved> updated = sph_state;
+  if (conservative) match_fvm_budget(fvm_state, sph_state, updated);
+  for (std::size_t n = 0; n < cells.size(); ++n) {
+    const std::size_t k = cells[n];
+    u.density[k] = updated[n].density;
+    u.momentum_x[k] = updated[n].momentum_x;
+    u.momentum_y[k] = updated[n].momentum_y;
+    u.energy[k] = updated[n].energy;
   }
-  const double energy_factor = (fvm_sum.energy - kinetic) / (total - kinetic);
-  counters_.largest_mass_correction =
-      std::max(counters_.largest_mass_correction, std::abs(mass_factor - 1.0));
-  if (!(energy_factor > 0.0)) return;  // leave it to the health check rather than invent energy
-  counters_.largest_energy_correction =
-      std::max(counters_.largest_energy_correction, std::abs(energy_factor - 1.0));
-  for (std::size_t k : cells) {
-    const double cell_kinetic =
-        0.5 * (u.momentum_x[k] * u.momentum_x[k] + u.momentum_y[k] * u.momentum_y[k]) /
-        u.density[k];
-    u.energy[k] = cell_kinetic + energy_factor * (u.energy[k] - cell_kinetic);
-  }
-  correct_active_particles(mass_factor, shift_x, shift_y, energy_factor);
+  if (conservative) correct_active_particles(cells, sph_state, updated);
 }
 
-// The same budget correction on the active particles: without it SPH keeps its own totals, the
-// grid is corrected again every step and the two drift apart (measured in hybrid Sod: the mass
-// correction grew 0.03% a step, to 4% by t = 0.1).
-void HybridSimulation::correct_active_particles(double mass_factor, double shift_x, double shift_y,
-                                                double energy_factor) {
+// The SPH and FVM totals of the active region differ a little every step (the FVM's fluxes
+// through the region's edge are the conservation law's word; SPH gives the shape inside). The
+// difference of each conserved quantity is given back to the cells where the SPH value differs
+// from the FVM's in the needed direction, in proportion to that difference: every cell ends
+// between its SPH and its FVM value (so density and energy stay positive), cells where the two
+// agree (the quiet gas) are not touched, and the totals equal the FVM's to round-off. (A uniform
+// rescaling of the region instead changes the quiet gas a little and the normalised flags see
+// it: the SPH region then spread over a whole Sedov box.)
+void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
+                                        const std::vector<Conserved>& sph_state,
+                                        std::vector<Conserved>& updated) {
+  for (double Conserved::*q : {&Conserved::density, &Conserved::momentum_x,
+                               &Conserved::momentum_y, &Conserved::energy}) {
+    double missing = 0.0, excess = 0.0, deficit = 0.0;  // missing = FVM - SPH total
+    for (std::size_t n = 0; n < fvm_state.size(); ++n) {
+      const double difference = fvm_state[n].*q - sph_state[n].*q;
+      missing += difference;
+      (difference > 0.0 ? deficit : excess) += std::abs(difference);
+    }
+    const double pool = missing > 0.0 ? deficit : excess;
+    if (missing == 0.0 || !(pool > 0.0)) continue;
+    const double share = missing / pool;  // |share| <= 1: no cell overshoots its FVM value
+    for (std::size_t n = 0; n < fvm_state.size(); ++n) {
+      const double difference = fvm_state[n].*q - sph_state[n].*q;
+      if ((missing > 0.0) == (difference > 0.0)) updated[n].*q += share * std::abs(difference);
+    }
+    if (q == &Conserved::density) {
+      counters_.largest_mass_correction =
+          std::max(counters_.largest_mass_correction, std::abs(missing) / (pool + 1e-300));
+    } else if (q == &Conserved::energy) {
+      counters_.largest_energy_correction =
+          std::max(counters_.largest_energy_correction, std::abs(missing) / (pool + 1e-300));
+    }
+  }
+}
+
+// The same correction on the active particles, cell by cell (each particle takes its cell's
+// change of mass, velocity and specific internal energy): without it SPH keeps its own totals,
+// the grid is corrected again every step and the two drift apart (measured in hybrid Sod: the
+// correction grew 0.03 % a step, to 4 % by t = 0.1).
+void HybridSimulation::correct_active_particles(const std::vector<std::size_t>& cells,
+                                                const std::vector<Conserved>& before,
+                                                const std::vector<Conserved>& after) {
+  const GridGeometry& g = fvm_.geometry();
+  struct Change {
+    double mass_factor = 1.0, shift_x = 0.0, shift_y = 0.0, energy_factor = 1.0;
+  };
+  std::vector<Change> change(static_cast<std::size_t>(g.nx) * g.ny);
+  const auto internal = [](const Conserved& c) {
+    return (c.energy - 0.5 * (c.momentum_x * c.momentum_x + c.momentum_y * c.momentum_y) /
+                           c.density) /
+           c.density;
+  };
+  for (std::size_t n = 0; n < cells.size(); ++n) {
+    const int i = static_cast<int>(cells[n] % static_cast<std::size_t>(g.stride())) - g.ghost_cells;
+    const int j = static_cast<int>(cells[n] / static_cast<std::size_t>(g.stride())) - g.ghost_cells;
+    Change& c = change[static_cast<std::size_t>(j) * g.nx + i];
+    const Conserved& b = before[n];
+    const Conserved& a = after[n];
+    c.mass_factor = a.density / b.density;
+    c.shift_x = a.momentum_x / a.density - b.momentum_x / b.density;
+    c.shift_y = a.momentum_y / a.density - b.momentum_y / b.density;
+    const double e_before = internal(b), e_after = internal(a);
+    if (e_before > 0.0 && e_after > 0.0) c.energy_factor = e_after / e_before;
+  }
   sph::ParticleArrays& p = sph_->edit_particles();
   for (std::size_t n = 0; n < p.size(); ++n) {
     if (p.region[n] == kBoundary) continue;
-    p.mass[n] *= mass_factor;
-    p.vx[n] += shift_x;
-    p.vy[n] += shift_y;
-    p.energy[n] *= energy_factor;
+    const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
+    if (cell < 0) continue;
+    const Change& c = change[static_cast<std::size_t>(cell)];
+    p.mass[n] *= c.mass_factor;
+    p.vx[n] += c.shift_x;
+    p.vy[n] += c.shift_y;
+    p.energy[n] *= c.energy_factor;
   }
   sph_->refresh();
 }

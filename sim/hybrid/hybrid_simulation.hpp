@@ -35,8 +35,9 @@ struct HybridCounters {
   long sub_steps = 0;  ///< SPH steps in all
   long fvm_steps = 0;
   std::size_t peak_particles = 0;
-  /// Conservative deposit: the largest relative change of the active region's mass and
-  /// energy needed to match the FVM budget (how far SPH and FVM disagree about it).
+  /// Conservative deposit: the largest net SPH-FVM difference of the active region's mass and
+  /// energy relative to the sum of the cells' differences (1 = all one way; near 0 = the cells
+  /// disagree both ways but the totals agree).
   double largest_mass_correction = 0.0;
   double largest_energy_correction = 0.0;
 };
@@ -70,8 +71,11 @@ class HybridSimulation final : public Simulation {
   void update_particles(const std::vector<std::int8_t>& new_region);
   void sub_cycle(double dt);
   void deposit(const std::vector<std::int8_t>& region);
-  void correct_active_particles(double mass_factor, double shift_x, double shift_y,
-                                double energy_factor);
+  void match_fvm_budget(const std::vector<Conserved>& fvm_state,
+                        const std::vector<Conserved>& sph_state, std::vector<Conserved>& updated);
+  void correct_active_particles(const std::vector<std::size_t>& cells,
+                                const std::vector<Conserved>& before,
+                                const std::vector<Conserved>& after);
 
   Scene scene_;
   CtuSolver fvm_;
