@@ -1,6 +1,7 @@
-// exp(x) for x <= 0, written so that loops calling it vectorise (no calls, no branches): the
-// Gaussian kernel needs one exponential per particle pair and per stage, and a scalar libm call
-// would dominate the neighbour loops. Method (Cody & Waite 1980; Tang 1989): x = k ln2 + r with
+// exp(x) for x <= 0 (and, clamped, for any x), written so that loops calling it vectorise (no
+// calls, no branches): the Gaussian kernel needs one exponential per particle pair and per stage,
+// and a scalar libm call would dominate the neighbour loops (the pair Riemann solver needs it
+// too, see pair_riemann.hpp). Method (Cody & Waite 1980; Tang 1989): x = k ln2 + r with
 // k = round(x / ln2) and |r| <= ln2 / 2, ln2 split in two parts so that k ln2 is exact;
 // exp(r) by its Taylor polynomial to degree 13 (truncation < 5e-18); 2^k built in the exponent
 // bits. Relative error about 1 ulp (a test checks it against std::exp).
@@ -11,12 +12,14 @@
 
 namespace blast::sph {
 
-[[nodiscard]] inline double exp_nonpositive(double x) {
+namespace fast_exp_detail {
+
+/// exp(x) for x in [-700, 700] (the range reduction and polynomial below).
+[[nodiscard]] inline double exp_in_range(double x) {
   constexpr double kLog2e = 1.4426950408889634074;
   constexpr double kLn2High = 6.93147180369123816490e-01;  // 32 significant bits: k ln2 exact
   constexpr double kLn2Low = 1.90821492927058770002e-10;
   constexpr double kShifter = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-  x = x < -700.0 ? -700.0 : x;                     // keep 2^k a normal number
   const double shifted = x * kLog2e + kShifter;
   const double k = shifted - kShifter;
   const double r = (x - k * kLn2High) - k * kLn2Low;
@@ -39,6 +42,19 @@ namespace blast::sph {
       std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(kShifter);
   const double two_to_k = std::bit_cast<double>((k_int + 1023) << 52);
   return p * two_to_k;
+}
+
+}  // namespace fast_exp_detail
+
+[[nodiscard]] inline double exp_nonpositive(double x) {
+  x = x < -700.0 ? -700.0 : x;  // keep 2^k a normal number
+  return fast_exp_detail::exp_in_range(x);
+}
+
+/// exp(x) for any x, clamped to [-700, 700] (results between e^-700 and e^700).
+[[nodiscard]] inline double exp_clamped(double x) {
+  x = x < -700.0 ? -700.0 : x > 700.0 ? 700.0 : x;
+  return fast_exp_detail::exp_in_range(x);
 }
 
 }  // namespace blast::sph

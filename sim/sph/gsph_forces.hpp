@@ -5,7 +5,9 @@
 // pair (i, j) is taken from i's list when j is a ghost or j > i. Threads accumulate into their
 // own arrays, summed in a fixed order at the end, so a run is reproducible for a given thread
 // count. Pairs of two frozen particles are skipped; rates of frozen particles are computed but
-// the integrator ignores them.
+// the integrator ignores them. For each particle the pairs of its list run steps 1-3 of
+// gsph_pair.hpp first, then their exact Riemann problems are solved together (a SIMD batch,
+// pair_riemann.hpp), then steps 5-7: the same operations as gsph_pair(), so the same bits.
 #pragma once
 
 #include <cstddef>
@@ -30,7 +32,21 @@ class ForceLoop {
                         const PairScheme& scheme);
 
  private:
+  /// A pair waiting for its star state (step 4) between steps 1-3 and 5-7.
+  struct PendingPair {
+    std::uint32_t i, j;
+    OrientedProblem problem;
+    StarState star;    ///< when known without the batch (uniform pair, HLLC)
+    std::size_t slot;  ///< in the batch, for the exact solver
+  };
+  /// One thread's pairs of the current block of particles; kept between steps, so the step allocates
+  /// nothing once the buffers have grown to the longest list.
+  struct PairBuffer {
+    std::vector<PendingPair> pending;
+    PairRiemannBatch riemann;
+  };
   std::vector<std::vector<double>> thread_rates_;  ///< per thread: ax, ay, ae interleaved
+  std::vector<PairBuffer> thread_pairs_;
 };
 
 }  // namespace blast::sph

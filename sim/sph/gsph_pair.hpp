@@ -8,10 +8,10 @@
 //   3. Reconstruction at the midpoint (s* = 0), shifted back half a sound crossing for second
 //      order in time: q_L = q_j + slope_j (ds - c_j dt) / 2, q_R = q_i - slope_i (ds - c_i dt) / 2;
 //      a non-positive density or pressure falls back to the particle value (and is counted).
-//   4. (p*, u*) from the exact solver shared with the FVM (or HLLC), in a canonical orientation
-//      of the pair (see pair_star_state). Equal pressures and normal velocities (uniform gas, a
-//      bare contact) are answered directly: {p, u} is the exact solution, and it is what the
-//      exact solver returns bit for bit.
+//   4. (p*, u*) from the exact solver (pair_riemann.hpp: the FVM's method, cheaper) or HLLC, in a
+//      canonical orientation of the pair (see pair_star_state). Equal pressures and normal
+//      velocities (uniform gas, a bare contact) are answered directly: {p, u} is the exact
+//      solution, and it is what the exact solver returns bit for bit.
 //   5. Specific volume: linear, C = (1/rho_i - 1/rho_j) / ds, D = (1/rho_i + 1/rho_j) / 2,
 //      V^2(h) = h^2 C^2 / 4 + D^2; or delta, V^2 = 1 / rho^2.
 //   6. G = V^2(h_i) grad_i W(r, h_i) + V^2(h_j) grad_i W(r, h_j). We use h, as PySPH (the paper's
@@ -31,6 +31,7 @@
 
 #include "riemann/exact.hpp"
 #include "riemann/hllc.hpp"
+#include "sph/pair_riemann.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_params.hpp"
 
@@ -56,7 +57,7 @@ struct PairScheme {
   SphMonotonicity monotonicity = SphMonotonicity::iwin;
   SphInterpolation interpolation = SphInterpolation::linear;
   RiemannSolverKind riemann = RiemannSolverKind::exact;
-  double gamma = 1.4;
+  GammaConstants gas{1.4};
   double g1 = 0.25, g2 = 0.5;
   double dt = 0.0;
 };
@@ -93,38 +94,70 @@ struct PairSlopes {
   return {limit(raw.density, d_rho), limit(raw.pressure, d_p), limit(raw.velocity, d_v)};
 }
 
-/// The star state of the pair's Riemann problem. The problem and its mirror image (left and
-/// right swapped, velocities negated) have the same solution with u* negated; solving always
-/// the one of the two in a canonical orientation makes that hold bit for bit, whatever the
-/// solver's own rounding (HLLC's is not mirror-exact).
-[[nodiscard]] inline StarState pair_star_state(const RiemannState& left, const RiemannState& right,
-                                               RiemannSolverKind solver, double gamma) {
+/// The pair's Riemann problem as it is solved. The problem and its mirror image (left and right
+/// swapped, velocities negated) have the same solution with u* negated; solving always the one
+/// of the two in a canonical orientation makes that hold bit for bit, whatever the solver's own
+/// rounding (HLLC's is not mirror-exact). Equal pressures and normal velocities need no solver.
+struct OrientedProblem {
+  RiemannState left, right;  ///< canonical orientation
+  bool mirrored = false;     ///< u* of the pair is -u* of (left, right)
+  bool trivial = false;      ///< p_L = p_R and u_L = u_R: the star state is {p, u} (of the pair)
+};
+
+[[nodiscard]] inline OrientedProblem orient(const RiemannState& left, const RiemannState& right) {
   if (left.pressure == right.pressure && left.normal_velocity == right.normal_velocity) {
-    return {left.pressure, left.normal_velocity};
+    return {left, right, false, true};
   }
-  auto solve = [&](const RiemannState& l, const RiemannState& r) {
-    return solver == RiemannSolverKind::exact ? exact_star_state(l, r, gamma)
-                                              : hllc_star_state(l, r, gamma);
-  };
   // Compare the left state with the mirrored right state, (p, rho, u) lexicographically.
   const bool canonical = left.pressure != right.pressure ? left.pressure < right.pressure
                          : left.density != right.density
                              ? left.density < right.density
                              : left.normal_velocity <= -right.normal_velocity;
-  if (canonical) return solve(left, right);
-  const RiemannState mirrored_left{right.density, -right.normal_velocity, 0.0, right.pressure};
-  const RiemannState mirrored_right{left.density, -left.normal_velocity, 0.0, left.pressure};
-  const StarState star = solve(mirrored_left, mirrored_right);
-  return {star.pressure, -star.velocity};
+  if (canonical) return {left, right, false, false};
+  return {{right.density, -right.normal_velocity, 0.0, right.pressure},
+          {left.density, -left.normal_velocity, 0.0, left.pressure},
+          true,
+          false};
 }
 
-template <class Kernel>
-[[nodiscard]] PairExchange gsph_pair(const PairParticle& i, const PairParticle& j,
-                                     const PairScheme& scheme) {
-  PairExchange out;
+/// The pair's star state from the solution of its oriented problem.
+[[nodiscard]] inline StarState pair_star(const OrientedProblem& problem, StarState solved) {
+  if (problem.trivial) return {problem.left.pressure, problem.left.normal_velocity};
+  return problem.mirrored ? StarState{solved.pressure, -solved.velocity} : solved;
+}
+
+[[nodiscard]] inline StarState solve_oriented(const OrientedProblem& problem,
+                                              RiemannSolverKind solver, const GammaConstants& gas) {
+  if (problem.trivial) return {};
+  return solver == RiemannSolverKind::exact
+             ? pair_exact_star_state(problem.left, problem.right, gas)
+             : hllc_star_state(problem.left, problem.right, gas.gamma);
+}
+
+/// The star state of the pair's Riemann problem (left: j, right: i).
+[[nodiscard]] inline StarState pair_star_state(const RiemannState& left, const RiemannState& right,
+                                               RiemannSolverKind solver,
+                                               const GammaConstants& gas) {
+  const OrientedProblem problem = orient(left, right);
+  return pair_star(problem, solve_oriented(problem, solver, gas));
+}
+
+/// Steps 1-3: the pair's reconstructed Riemann problem along e, oriented.
+struct PairProblem {
+  OrientedProblem problem;
+  bool fallback = false;  ///< a reconstructed density or pressure was reset
+  bool coincident = false;  ///< r = 0: no interaction
+};
+
+[[nodiscard]] inline PairProblem pair_problem(const PairParticle& i, const PairParticle& j,
+                                              const PairScheme& scheme) {
+  PairProblem out;
   const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
   const double r2 = dx * dx + dy * dy;
-  if (r2 == 0.0) return out;  // coincident particles exert no force (grad W = 0)
+  if (r2 == 0.0) {  // coincident particles exert no force (grad W = 0)
+    out.coincident = true;
+    return out;
+  }
   const double r = std::sqrt(r2);
   const double ex = dx / r, ey = dy / r;
 
@@ -169,9 +202,20 @@ template <class Kernel>
   if (!(right.density > 0.0)) right.density = i.density, out.fallback = true;
   if (!(left.pressure > 0.0)) left.pressure = j.pressure, out.fallback = true;
   if (!(right.pressure > 0.0)) right.pressure = i.pressure, out.fallback = true;
+  out.problem = orient(left, right);
+  return out;
+}
 
-  // 4. The Riemann problem along e.
-  const StarState star = pair_star_state(left, right, scheme.riemann, scheme.gamma);
+/// Steps 5-7: what the pair exchanges, given the star state of its Riemann problem (step 4).
+template <class Kernel>
+[[nodiscard]] PairExchange pair_exchange(const PairParticle& i, const PairParticle& j,
+                                         const PairScheme& scheme, StarState star) {
+  PairExchange out;
+  const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
+  const double r2 = dx * dx + dy * dy;
+  if (r2 == 0.0) return out;
+  const double r = std::sqrt(r2);
+  const double ex = dx / r, ey = dy / r;
 
   // 5. Specific-volume interpolation.
   double volume2_i, volume2_j;
@@ -205,6 +249,18 @@ template <class Kernel>
     out.heat = (coefficient(i) + coefficient(j)) * (i.energy - j.energy) * (r2 * f_mean) /
                (rho_mean * (r2 + 0.01 * h_mean * h_mean));
   }
+  return out;
+}
+
+/// The whole pair, steps 1-7 (the force loop runs the same steps with step 4 batched).
+template <class Kernel>
+[[nodiscard]] PairExchange gsph_pair(const PairParticle& i, const PairParticle& j,
+                                     const PairScheme& scheme) {
+  const PairProblem p = pair_problem(i, j, scheme);
+  if (p.coincident) return {};
+  const StarState star = pair_star(p.problem, solve_oriented(p.problem, scheme.riemann, scheme.gas));
+  PairExchange out = pair_exchange<Kernel>(i, j, scheme, star);
+  out.fallback = p.fallback;
   return out;
 }
 

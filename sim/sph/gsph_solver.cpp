@@ -90,7 +90,7 @@ void GsphSolver::step(double dt) {
   scheme.monotonicity = params_.monotonicity;
   scheme.interpolation = params_.interpolation;
   scheme.riemann = params_.riemann;
-  scheme.gamma = gas_.gamma;
+  scheme.gas = GammaConstants(gas_.gamma);
   scheme.g1 = params_.conduction_g1;
   scheme.g2 = params_.conduction_g2;
   scheme.dt = dt;

@@ -1,0 +1,298 @@
+// The exact star states of the GSPH pairs' Riemann problems, solved many at a time: the same
+// method as riemann/exact.cpp (Toro, 3rd ed., ch. 4: Newton-Raphson on f(p) = f_L + f_R + du,
+// eqs. 4.5-4.9 and 4.37, from the adaptive guess of sec. 9.5.1, with the same stopping rule,
+// relative change below 1e-12), with the same answer to round-off, but about ten times cheaper:
+//   1. One Newton iteration is a dependent chain (a power, three divisions) of a few hundred
+//      cycles: solved one after another, the problems of a particle's pairs leave the core idle.
+//      A batch holds the problems of many pairs as a struct of arrays and iterates all of them
+//      together in branch-free SIMD loops (both branches of f_K are computed and one is
+//      selected; a converged problem keeps its pressure while the others go on), so the
+//      lanes and the independent problems fill the pipelines.
+//   2. A rarefaction side costs one power per iteration, not two: with beta = (gamma - 1) / (2
+//      gamma) and z = (p / p_K)^beta, f_K = 2 c_K / (gamma - 1) (z - 1) and, since -(gamma + 1) /
+//      (2 gamma) = beta - 1, f_K' = z (p_K / p) / (rho_K c_K). The power is exp(beta log(p / p_K))
+//      with the inline log and exp of fast_log.hpp and fast_exp.hpp, which vectorise.
+//   3. The side constants (c_K, A_K, B_K, 2 c_K / (gamma - 1), 1 / (rho_K c_K)) are computed once
+//      per problem, the gamma constants once per step.
+// The rare problems outside this path - data that generate vacuum (eq. 4.40), a vacuum state, an
+// iteration that does not converge or leaves the finite numbers - go to exact_star_state, which
+// handles them explicitly (vacuum fronts, bisection). The FVM keeps calling exact_star_state
+// directly, so its results stay bit for bit what they were.
+// A problem's answer depends only on its own data, never on the other problems of the batch (each
+// lane does the same operations whatever its neighbours do), and the one-problem function below
+// runs the same lane code: the pair loop and gsph_pair() agree bit for bit.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "riemann/exact.hpp"
+#include "sph/fast_exp.hpp"
+#include "sph/fast_log.hpp"
+
+namespace blast::sph {
+
+/// Constants of the gamma law used by the pressure function, computed once per step.
+struct GammaConstants {
+  double gamma = 1.4;
+  double shock_a = 0.0;      ///< 2 / (gamma + 1): A_K = shock_a / rho_K (eq. 4.8)
+  double shock_b = 0.0;      ///< (gamma - 1) / (gamma + 1): B_K = shock_b p_K
+  double rarefaction = 0.0;  ///< 2 / (gamma - 1)
+  double beta = 0.0;         ///< (gamma - 1) / (2 gamma)
+  double inv_beta = 0.0;     ///< 2 gamma / (gamma - 1)
+
+  explicit GammaConstants(double g = 1.4)
+      : gamma(g),
+        shock_a(2.0 / (g + 1.0)),
+        shock_b((g - 1.0) / (g + 1.0)),
+        rarefaction(2.0 / (g - 1.0)),
+        beta((g - 1.0) / (2.0 * g)),
+        inv_beta(2.0 * g / (g - 1.0)) {}
+};
+
+namespace pair_riemann_detail {
+
+inline constexpr double kRelativeTolerance = 1e-12;  // as riemann/exact.cpp
+inline constexpr int kMaxNewtonIterations = 100;
+/// Lane status: still iterating, converged, or handed to exact_star_state.
+inline constexpr double kIterating = 0.0, kConverged = 1.0, kFullSolver = 2.0;
+// The lane functions below are forced inline: a call inside a SIMD loop stops its vectorisation.
+
+/// x^beta for x > 0 (normal), by the inline log and exp.
+[[gnu::always_inline]] [[nodiscard]] inline double power(double x, double beta) {
+  return exp_clamped(beta * log_positive_normal(x));
+}
+
+/// The constants of one side that the pressure function uses (eqs. 4.6-4.8).
+struct SideConstants {
+  double sound_speed, shock_a, shock_b, rarefaction_scale, rarefaction_slope, inv_pressure;
+};
+
+[[gnu::always_inline]] [[nodiscard]] inline SideConstants side_constants(double density, double pressure,
+                                                  const GammaConstants& g) {
+  const double c = std::sqrt(g.gamma * pressure / density);
+  return {c, g.shock_a / density, g.shock_b * pressure, g.rarefaction * c, 1.0 / (density * c),
+          1.0 / pressure};
+}
+
+/// f_K(p) and f_K'(p): the shock branch (eq. 4.6) for p > p_K, else the rarefaction branch
+/// (eq. 4.7); both are computed and one is selected, so that the SIMD loops have no branch.
+[[gnu::always_inline]] inline void side_function(double p, double p_k, const SideConstants& k, double beta,
+                          double& value, double& derivative) {
+  const double inv_sum = 1.0 / (p + k.shock_b);
+  const double root = std::sqrt(k.shock_a * inv_sum);
+  const double jump = p - p_k;
+  // The rarefaction branch is only used for p <= p_K; the clamp keeps the unused lanes finite
+  // and the log's argument a normal number.
+  const double ratio = std::clamp(p * k.inv_pressure, 1e-300, 1.0);
+  const double z = exp_nonpositive(beta * log_positive_normal(ratio));
+  // Both branches evaluated unconditionally, then selected: GCC does not speculate a division
+  // out of a conditional arm (it might trap), which would leave a branch and no vectorisation.
+  const double shock_value = jump * root, shock_derivative = root * (1.0 - 0.5 * jump * inv_sum);
+  const double rarefaction_value = k.rarefaction_scale * (z - 1.0);
+  const double rarefaction_derivative = k.rarefaction_slope * z / ratio;
+  const bool shock = p > p_k;
+  value = shock ? shock_value : rarefaction_value;
+  derivative = shock ? shock_derivative : rarefaction_derivative;
+}
+
+/// The adaptive initial guess, sec. 9.5.1, as riemann/exact.cpp: PVRS where the data are smooth,
+/// else TRRS (two rarefactions, when p_PVRS < p_min) or TSRS (two shocks at p_PVRS); half the
+/// sum of the pressures if that is not a positive number.
+[[gnu::always_inline]] [[nodiscard]] inline double initial_guess(double rho_l, double u_l, double p_l, double rho_r,
+                                          double u_r, double p_r, const SideConstants& l,
+                                          const SideConstants& r, const GammaConstants& g) {
+  const double du = u_r - u_l;
+  const double p_min = std::min(p_l, p_r), p_max = std::max(p_l, p_r);
+  const double pvrs = std::max(
+      0.0, 0.5 * (p_l + p_r) - 0.125 * du * (rho_l + rho_r) * (l.sound_speed + r.sound_speed));
+  const double numerator = l.sound_speed + r.sound_speed - 0.5 * (g.gamma - 1.0) * du;
+  const double denominator =
+      l.sound_speed * power(l.inv_pressure, g.beta) + r.sound_speed * power(r.inv_pressure, g.beta);
+  const double trrs = power(std::max(numerator / denominator, 1e-300), g.inv_beta);
+  const double g_l = std::sqrt(l.shock_a / (l.shock_b + pvrs));
+  const double g_r = std::sqrt(r.shock_a / (r.shock_b + pvrs));
+  const double tsrs = (g_l * p_l + g_r * p_r - du) / (g_l + g_r);
+  const bool smooth = (p_max <= 2.0 * p_min) & (p_min <= pvrs) & (pvrs <= p_max);
+  const double guess = smooth ? pvrs : pvrs < p_min ? trrs : tsrs;
+  const bool usable = (guess > 0.0) & (guess <= std::numeric_limits<double>::max());
+  return usable ? guess : 0.5 * (p_l + p_r);
+}
+
+/// One Newton step on lane data: updates p and returns the new status.
+[[gnu::always_inline]] [[nodiscard]] inline double newton_step(double& p, double du, double p_l, double p_r,
+                                        const SideConstants& l, const SideConstants& r,
+                                        double beta) {
+  double value_l, derivative_l, value_r, derivative_r;
+  side_function(p, p_l, l, beta, value_l, derivative_l);
+  side_function(p, p_r, r, beta, value_r, derivative_r);
+  double next = p - (value_l + value_r + du) / (derivative_l + derivative_r);
+  const bool finite = std::abs(next) <= std::numeric_limits<double>::max();  // false for NaN
+  next = next <= 0.0 ? 0.5 * p : next;
+  const double relative_change = 2.0 * std::abs(next - p) / (next + p);
+  p = finite ? next : p;
+  return !finite ? kFullSolver : relative_change < kRelativeTolerance ? kConverged : kIterating;
+}
+
+/// u* from eq. 4.9 at the converged p.
+[[gnu::always_inline]] [[nodiscard]] inline double star_velocity(double p, double u_l, double u_r, double p_l, double p_r,
+                                          const SideConstants& l, const SideConstants& r,
+                                          double beta) {
+  double value_l, derivative_l, value_r, derivative_r;
+  side_function(p, p_l, l, beta, value_l, derivative_l);
+  side_function(p, p_r, r, beta, value_r, derivative_r);
+  return 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l);
+}
+
+/// No vacuum state and no vacuum generated (eq. 4.40): the Newton path applies.
+[[gnu::always_inline]] [[nodiscard]] inline bool newton_applies(double rho_l, double u_l, double rho_r, double u_r,
+                                         const SideConstants& l, const SideConstants& r,
+                                         const GammaConstants& g) {
+  // & rather than &&: no branch in the SIMD loop.
+  return (rho_l > 0.0) & (rho_r > 0.0) &
+         (g.rarefaction * (l.sound_speed + r.sound_speed) > u_r - u_l);
+}
+
+}  // namespace pair_riemann_detail
+
+/// (p*, u*) of one Riemann problem, by the batch's lane code (for gsph_pair and the tests).
+[[nodiscard]] inline StarState pair_exact_star_state(const RiemannState& left,
+                                                     const RiemannState& right,
+                                                     const GammaConstants& g) {
+  using namespace pair_riemann_detail;
+  const double rho_l = left.density, u_l = left.normal_velocity, p_l = left.pressure;
+  const double rho_r = right.density, u_r = right.normal_velocity, p_r = right.pressure;
+  if (!(rho_l > 0.0) || !(rho_r > 0.0)) return exact_star_state(left, right, g.gamma);
+  const SideConstants l = side_constants(rho_l, p_l, g), r = side_constants(rho_r, p_r, g);
+  if (!newton_applies(rho_l, u_l, rho_r, u_r, l, r, g)) {
+    return exact_star_state(left, right, g.gamma);
+  }
+  double p = initial_guess(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, g);
+  for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
+    const double status = newton_step(p, u_r - u_l, p_l, p_r, l, r, g.beta);
+    if (status == kConverged) return {p, star_velocity(p, u_l, u_r, p_l, p_r, l, r, g.beta)};
+    if (status == kFullSolver) break;
+  }
+  return exact_star_state(left, right, g.gamma);
+}
+
+/// Many Riemann problems, solved together: add() them, solve(), read star().
+class PairRiemannBatch {
+ public:
+  void clear() { size_ = 0; }
+  [[nodiscard]] std::size_t size() const { return size_; }
+
+  /// Adds the problem (left, right) of positive densities and pressures; returns its slot.
+  std::size_t add(const RiemannState& left, const RiemannState& right) {
+    if (size_ == rho_l_.size()) grow();
+    const std::size_t k = size_++;
+    rho_l_[k] = left.density, u_l_[k] = left.normal_velocity, p_l_[k] = left.pressure;
+    rho_r_[k] = right.density, u_r_[k] = right.normal_velocity, p_r_[k] = right.pressure;
+    return k;
+  }
+
+  void solve(const GammaConstants& g);
+
+  [[nodiscard]] StarState star(std::size_t k) const { return {p_[k], u_[k]}; }
+
+ private:
+  void grow();
+
+  std::size_t size_ = 0;
+  std::vector<double> rho_l_, u_l_, p_l_, rho_r_, u_r_, p_r_;        // the problems
+  /// Side constants, one array per member (SoA, so the SIMD loops load them contiguously).
+  struct SideArrays {
+    std::vector<double> sound_speed, shock_a, shock_b, rarefaction_scale, rarefaction_slope,
+        inv_pressure;
+    void resize(std::size_t n) {
+      for (auto* a : {&sound_speed, &shock_a, &shock_b, &rarefaction_scale, &rarefaction_slope,
+                      &inv_pressure}) {
+        a->resize(n);
+      }
+    }
+  };
+  struct SidePointers {
+    double *sound_speed, *shock_a, *shock_b, *rarefaction_scale, *rarefaction_slope, *inv_pressure;
+    explicit SidePointers(SideArrays& a)
+        : sound_speed(a.sound_speed.data()),
+          shock_a(a.shock_a.data()),
+          shock_b(a.shock_b.data()),
+          rarefaction_scale(a.rarefaction_scale.data()),
+          rarefaction_slope(a.rarefaction_slope.data()),
+          inv_pressure(a.inv_pressure.data()) {}
+    [[gnu::always_inline]] void store(long k, const pair_riemann_detail::SideConstants& c) const {
+      sound_speed[k] = c.sound_speed, shock_a[k] = c.shock_a, shock_b[k] = c.shock_b;
+      rarefaction_scale[k] = c.rarefaction_scale, rarefaction_slope[k] = c.rarefaction_slope;
+      inv_pressure[k] = c.inv_pressure;
+    }
+    [[gnu::always_inline]] pair_riemann_detail::SideConstants load(long k) const {
+      return {sound_speed[k],       shock_a[k],           shock_b[k],
+              rarefaction_scale[k], rarefaction_slope[k], inv_pressure[k]};
+    }
+  };
+  SideArrays left_, right_;              // the problems' side constants
+  std::vector<double> p_, u_, status_;  // the answers
+};
+
+inline void PairRiemannBatch::grow() {
+  const std::size_t n = std::max<std::size_t>(256, 2 * rho_l_.size());
+  for (std::vector<double>* a : {&rho_l_, &u_l_, &p_l_, &rho_r_, &u_r_, &p_r_, &p_, &u_, &status_}) {
+    a->resize(n);
+  }
+  left_.resize(n);
+  right_.resize(n);
+}
+
+inline void PairRiemannBatch::solve(const GammaConstants& g) {
+  using namespace pair_riemann_detail;
+  const long n = static_cast<long>(size_);
+  const double *rho_l = rho_l_.data(), *u_l = u_l_.data(), *p_l = p_l_.data();
+  const double *rho_r = rho_r_.data(), *u_r = u_r_.data(), *p_r = p_r_.data();
+  const SidePointers left(left_), right(right_);
+  double *p = p_.data(), *u = u_.data(), *status = status_.data();
+  // 1. Side constants, the vacuum test and the initial guess.
+#pragma omp simd
+  for (long k = 0; k < n; ++k) {
+    const SideConstants l = side_constants(rho_l[k], p_l[k], g);
+    const SideConstants r = side_constants(rho_r[k], p_r[k], g);
+    left.store(k, l), right.store(k, r);
+    const bool newton = newton_applies(rho_l[k], u_l[k], rho_r[k], u_r[k], l, r, g);
+    status[k] = newton ? kIterating : kFullSolver;
+    p[k] = initial_guess(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, g);
+  }
+  // 2. Newton iterations until every lane has converged or left for the full solver.
+  for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
+    long iterating = 0;
+#pragma omp simd reduction(+ : iterating)
+    for (long k = 0; k < n; ++k) {
+      // Every lane steps; the lanes already done keep their values (a select, not a branch).
+      const bool active = status[k] == kIterating;
+      double pk = p[k];
+      const double s = newton_step(pk, u_r[k] - u_l[k], p_l[k], p_r[k], left.load(k), right.load(k),
+                                   g.beta);
+      p[k] = active ? pk : p[k];
+      status[k] = active ? s : status[k];
+      iterating += active & (s == kIterating);
+    }
+    if (iterating == 0) break;
+  }
+  // 3. u* of the converged lanes (eq. 4.9).
+#pragma omp simd
+  for (long k = 0; k < n; ++k) {
+    const double velocity = star_velocity(p[k], u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
+                                          right.load(k), g.beta);
+    u[k] = status[k] == kConverged ? velocity : 0.0;
+  }
+  // 4. The rest (vacuum, no convergence) by the full solver, one at a time.
+  for (long k = 0; k < n; ++k) {
+    if (status[k] == kConverged) continue;
+    const StarState s = exact_star_state({rho_l[k], u_l[k], 0.0, p_l[k]},
+                                         {rho_r[k], u_r[k], 0.0, p_r[k]}, g.gamma);
+    p[k] = s.pressure, u[k] = s.velocity;
+  }
+}
+
+}  // namespace blast::sph
