@@ -14,6 +14,51 @@ namespace {
 /// Particles per Riemann batch: about 550 pairs, whose batch arrays (~100 kB) stay in L2.
 constexpr long kBlockParticles = 16;
 
+/// The inputs and outputs of steps 1-3 for a block's pairs, as plain pointers and values.
+struct PairSteps13 {
+  const ParticleArrays* particles;
+  const std::uint32_t *pair_i, *pair_j;
+  PairRiemannBatch::Problems problems;
+  double *mirrored, *trivial, *trivial_p, *trivial_u;
+  PairScheme scheme;
+};
+
+/// Steps 1-3, a SIMD loop over the pairs; each problem goes to its slot of the batch. Lanes
+/// without a Riemann problem to solve (coincident particles, uniform pairs) get a uniform one,
+/// which the batch answers in one iteration and which is not used. Returns the number of pairs
+/// with a reset reconstructed state. (Everything is copied to locals first: reached through a
+/// struct or a lambda's captures, the pointers were reloaded in every iteration - the stores
+/// might alias them - and that stopped the vectorisation.)
+template <SphMonotonicity Monotonicity>
+long reconstruct_pairs(const PairSteps13& s, long lanes) {
+  const PairFields fields(*s.particles);
+  const PairScheme scheme = s.scheme;
+  const PairRiemannBatch::Problems problems = s.problems;
+  const std::uint32_t *pair_i = s.pair_i, *pair_j = s.pair_j;
+  double *mirrored = s.mirrored, *trivial = s.trivial;
+  double *trivial_p = s.trivial_p, *trivial_u = s.trivial_u;
+  long fallbacks = 0;
+#pragma omp simd reduction(+ : fallbacks)
+  for (long k = 0; k < lanes; ++k) {
+    const PairProblem x =
+        pair_problem<Monotonicity>(fields[pair_i[k]], fields[pair_j[k]], scheme);
+    const bool unsolved = x.coincident | x.problem.trivial;
+    problems.rho_l[k] = unsolved ? 1.0 : x.problem.left.density;
+    problems.u_l[k] = unsolved ? 0.0 : x.problem.left.normal_velocity;
+    problems.p_l[k] = unsolved ? 1.0 : x.problem.left.pressure;
+    problems.rho_r[k] = unsolved ? 1.0 : x.problem.right.density;
+    problems.u_r[k] = unsolved ? 0.0 : x.problem.right.normal_velocity;
+    problems.p_r[k] = unsolved ? 1.0 : x.problem.right.pressure;
+    mirrored[k] = x.problem.mirrored ? 1.0 : 0.0;
+    // A uniform pair's star state is its own (p, u).
+    trivial[k] = x.problem.trivial ? 1.0 : 0.0;
+    trivial_p[k] = x.problem.left.pressure;
+    trivial_u[k] = x.problem.left.normal_velocity;
+    fallbacks += !x.coincident & x.fallback;
+  }
+  return fallbacks;
+}
+
 }  // namespace
 
 template <class Kernel>
@@ -37,6 +82,7 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
     double* acc = rates.data();
     const long count = static_cast<long>(real);
     const bool exact = scheme.riemann == RiemannSolverKind::exact;
+    const PairFields fields(p);
     // Blocks of kBlockParticles particles (their pairs fill the SIMD lanes of the Riemann batch
     // many times over); 16 blocks per scheduling chunk, 256 particles as before.
     const long blocks = (count + kBlockParticles - 1) / kBlockParticles;
@@ -44,52 +90,79 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
     for (long block = 0; block < blocks; ++block) {
       const long first = block * kBlockParticles;
       const long last = std::min(count, first + kBlockParticles);
-      // Steps 1-3 of every pair, the exact Riemann problems collected in the batch.
-      buffer.pending.clear();
-      buffer.riemann.clear();
+      // The block's interacting pairs, in list order.
+      std::size_t count_pairs = 0;
       for (long ii = first; ii < last; ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
         const bool i_frozen = p.region[i] == frozen;
-        const PairParticle pi = pair_particle(p, i);
         for (std::uint32_t n = list.offset[i]; n < list.offset[i + 1]; ++n) {
           const std::size_t j = list.index[n];
           if (j < real && j < i) continue;                  // taken from j's list
           if (i_frozen && p.region[j] == frozen) continue;  // nothing moves
-          ++pairs;
-          const PairProblem x = pair_problem(pi, pair_particle(p, j), scheme);
-          if (x.coincident) continue;  // no force
-          fallbacks += x.fallback;
-          PendingPair pending{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j),
-                              x.problem, {}, 0};
-          if (x.problem.trivial) {
-            pending.star = pair_star(x.problem, {});
-          } else if (exact) {
-            pending.slot = buffer.riemann.add(x.problem.left, x.problem.right);
-          } else {
-            pending.star =
-                pair_star(x.problem, solve_oriented(x.problem, scheme.riemann, scheme.gas));
-          }
-          buffer.pending.push_back(pending);
+          buffer.resize(count_pairs + 1);
+          buffer.pair_i[count_pairs] = static_cast<std::uint32_t>(i);
+          buffer.pair_j[count_pairs] = static_cast<std::uint32_t>(j);
+          ++count_pairs;
         }
       }
-      // Step 4 for all of them at once, then steps 5-7 in the order of the pairs.
-      buffer.riemann.solve(scheme.gas);
-      for (const PendingPair& pending : buffer.pending) {
-        const std::size_t i = pending.i, j = pending.j;
-        const StarState star = exact && !pending.problem.trivial
-                                   ? pair_star(pending.problem, buffer.riemann.star(pending.slot))
-                                   : pending.star;
-        const PairExchange x =
-            pair_exchange<Kernel>(pair_particle(p, i), pair_particle(p, j), scheme, star);
+      pairs += static_cast<long>(count_pairs);
+      const std::uint32_t *pair_i = buffer.pair_i.data(), *pair_j = buffer.pair_j.data();
+      double *mirrored = buffer.mirrored.data(), *trivial = buffer.trivial.data();
+      double *trivial_p = buffer.trivial_p.data(), *trivial_u = buffer.trivial_u.data();
+      // Steps 1-3.
+      buffer.riemann.resize(count_pairs);
+      const PairRiemannBatch::Problems problems = buffer.riemann.problems();
+      const long lanes = static_cast<long>(count_pairs);
+      const PairSteps13 steps{&p,        pair_i,    pair_j,    problems, mirrored,
+                              trivial,   trivial_p, trivial_u, scheme};
+      const long block_fallbacks = with_monotonicity(scheme.monotonicity, [&](auto monotonicity) {
+        return reconstruct_pairs<decltype(monotonicity)::value>(steps, lanes);
+      });
+      fallbacks += block_fallbacks;
+      // Step 4 for all of them at once.
+      double *star_p = buffer.star_p.data(), *star_u = buffer.star_u.data();
+      if (exact) {
+        buffer.riemann.solve(scheme.gas);
+        for (long k = 0; k < lanes; ++k) {
+          const StarState solved = buffer.riemann.star(static_cast<std::size_t>(k));
+          star_p[k] = trivial[k] != 0.0 ? trivial_p[k] : solved.pressure;
+          star_u[k] = trivial[k] != 0.0   ? trivial_u[k]
+                      : mirrored[k] != 0.0 ? -solved.velocity
+                                           : solved.velocity;
+        }
+      } else {
+        for (long k = 0; k < lanes; ++k) {
+          const OrientedProblem o{{problems.rho_l[k], problems.u_l[k], 0.0, problems.p_l[k]},
+                                  {problems.rho_r[k], problems.u_r[k], 0.0, problems.p_r[k]},
+                                  mirrored[k] != 0.0,
+                                  false};
+          const StarState solved = solve_oriented(o, scheme.riemann, scheme.gas);
+          const StarState star = pair_star(o, solved);
+          star_p[k] = trivial[k] != 0.0 ? trivial_p[k] : star.pressure;
+          star_u[k] = trivial[k] != 0.0 ? trivial_u[k] : star.velocity;
+        }
+      }
+      // Steps 5-7, a SIMD loop over the pairs (gathers of the particle fields).
+      double *force_x = buffer.force_x.data(), *force_y = buffer.force_y.data();
+      double* energy_rate = buffer.energy_rate.data();
+      const PairScheme local_scheme = scheme;  // a local: the stores below cannot alias it
+#pragma omp simd
+      for (long k = 0; k < lanes; ++k) {
+        const PairExchange x = pair_exchange<Kernel>(fields[pair_i[k]], fields[pair_j[k]],
+                                                     local_scheme, {star_p[k], star_u[k]});
+        force_x[k] = x.force_x, force_y[k] = x.force_y, energy_rate[k] = x.heat - x.work;
+      }
+      // The sums, in the order of the pairs.
+      for (std::size_t k = 0; k < count_pairs; ++k) {
+        const std::size_t i = pair_i[k], j = pair_j[k];
         const double m_i = p.mass[i], m_j = p.mass[j];
-        const double energy_rate = x.heat - x.work;
-        acc[3 * i] -= m_j * x.force_x;
-        acc[3 * i + 1] -= m_j * x.force_y;
-        acc[3 * i + 2] += m_j * energy_rate;
+        acc[3 * i] -= m_j * force_x[k];
+        acc[3 * i + 1] -= m_j * force_y[k];
+        acc[3 * i + 2] += m_j * energy_rate[k];
         if (j < real) {
-          acc[3 * j] += m_i * x.force_x;
-          acc[3 * j + 1] += m_i * x.force_y;
-          acc[3 * j + 2] -= m_i * energy_rate;
+          acc[3 * j] += m_i * force_x[k];
+          acc[3 * j + 1] += m_i * force_y[k];
+          acc[3 * j + 2] -= m_i * energy_rate[k];
         }
       }
     }

@@ -10,6 +10,7 @@
 // pair_riemann.hpp), then steps 5-7: the same operations as gsph_pair(), so the same bits.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -32,18 +33,23 @@ class ForceLoop {
                         const PairScheme& scheme);
 
  private:
-  /// A pair waiting for its star state (step 4) between steps 1-3 and 5-7.
-  struct PendingPair {
-    std::uint32_t i, j;
-    OrientedProblem problem;
-    StarState star;    ///< when known without the batch (uniform pair, HLLC)
-    std::size_t slot;  ///< in the batch, for the exact solver
-  };
-  /// One thread's pairs of the current block of particles; kept between steps, so the step allocates
-  /// nothing once the buffers have grown to the longest list.
+  /// One thread's pairs of the current block of particles, a struct of arrays with one entry
+  /// per pair; kept between steps, so the step allocates nothing once the buffers have grown
+  /// to the largest block.
   struct PairBuffer {
-    std::vector<PendingPair> pending;
-    PairRiemannBatch riemann;
+    std::vector<std::uint32_t> pair_i, pair_j;
+    PairRiemannBatch riemann;  ///< the oriented problems (step 4)
+    std::vector<double> mirrored, trivial, trivial_p, trivial_u;  ///< 1.0 / 0.0 flags, (p, u)
+    std::vector<double> star_p, star_u, force_x, force_y, energy_rate;
+    void resize(std::size_t n) {
+      if (pair_i.size() >= n) return;
+      const std::size_t grown = std::max<std::size_t>(1024, 2 * n);
+      pair_i.resize(grown), pair_j.resize(grown);
+      for (auto* a : {&mirrored, &trivial, &trivial_p, &trivial_u, &star_p, &star_u, &force_x,
+                      &force_y, &energy_rate}) {
+        a->resize(grown);
+      }
+    }
   };
   std::vector<std::vector<double>> thread_rates_;  ///< per thread: ax, ay, ae interleaved
   std::vector<PairBuffer> thread_pairs_;

@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "riemann/exact.hpp"
 #include "riemann/hllc.hpp"
@@ -45,11 +46,32 @@ struct PairParticle {
   double grad_vx_x, grad_vx_y, grad_vy_x, grad_vy_y;
 };
 
+/// The arrays pair_particle() reads, as plain pointers: inside a SIMD loop the compiler cannot
+/// tell that stores to other arrays leave a std::vector's own pointer alone.
+struct PairFields {
+  const double *x, *y, *vx, *vy, *density, *pressure, *sound_speed, *energy, *h, *div_v;
+  const double *grad_rho_x, *grad_rho_y, *grad_p_x, *grad_p_y;
+  const double *grad_vx_x, *grad_vx_y, *grad_vy_x, *grad_vy_y;
+
+  explicit PairFields(const ParticleArrays& p)
+      : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
+        density(p.density.data()), pressure(p.pressure.data()),
+        sound_speed(p.sound_speed.data()), energy(p.energy.data()), h(p.h.data()),
+        div_v(p.div_v.data()), grad_rho_x(p.grad_rho_x.data()), grad_rho_y(p.grad_rho_y.data()),
+        grad_p_x(p.grad_p_x.data()), grad_p_y(p.grad_p_y.data()), grad_vx_x(p.grad_vx_x.data()),
+        grad_vx_y(p.grad_vx_y.data()), grad_vy_x(p.grad_vy_x.data()),
+        grad_vy_y(p.grad_vy_y.data()) {}
+
+  [[gnu::always_inline]] [[nodiscard]] PairParticle operator[](std::size_t k) const {
+    return {x[k],          y[k],           vx[k],       vy[k],       density[k],
+            pressure[k],   sound_speed[k], energy[k],   h[k],        div_v[k],
+            grad_rho_x[k], grad_rho_y[k],  grad_p_x[k], grad_p_y[k], grad_vx_x[k],
+            grad_vx_y[k],  grad_vy_x[k],   grad_vy_y[k]};
+  }
+};
+
 [[nodiscard]] inline PairParticle pair_particle(const ParticleArrays& p, std::size_t k) {
-  return {p.x[k],          p.y[k],           p.vx[k],       p.vy[k],       p.density[k],
-          p.pressure[k],   p.sound_speed[k], p.energy[k],   p.h[k],        p.div_v[k],
-          p.grad_rho_x[k], p.grad_rho_y[k],  p.grad_p_x[k], p.grad_p_y[k], p.grad_vx_x[k],
-          p.grad_vx_y[k],  p.grad_vy_x[k],   p.grad_vy_y[k]};
+  return PairFields(p)[k];
 }
 
 /// The scheme's choices and the step, fixed for one force evaluation.
@@ -72,12 +94,12 @@ struct PairExchange {
 };
 
 /// S(a, b, c) of Iwasaki & Inutsuka (2011): sign min(2|a|, |b|, 2|c|) if a, b, c share a sign.
-[[nodiscard]] inline double iwin_limit(double a, double b, double c) {
-  const bool positive = a > 0.0 && b > 0.0 && c > 0.0;
-  const bool negative = a < 0.0 && b < 0.0 && c < 0.0;
-  if (!positive && !negative) return 0.0;
-  const double magnitude = std::min({2.0 * std::abs(a), std::abs(b), 2.0 * std::abs(c)});
-  return positive ? magnitude : -magnitude;
+[[gnu::always_inline]] [[nodiscard]] inline double iwin_limit(double a, double b, double c) {
+  // Written without branches (& not &&, selects not returns), for the SIMD pair loop.
+  const bool positive = (a > 0.0) & (b > 0.0) & (c > 0.0);
+  const bool negative = (a < 0.0) & (b < 0.0) & (c < 0.0);
+  const double magnitude = std::min(std::min(2.0 * std::abs(a), std::abs(b)), 2.0 * std::abs(c));
+  return positive ? magnitude : negative ? -magnitude : 0.0;
 }
 
 /// Slopes along e at one particle of the pair.
@@ -85,7 +107,7 @@ struct PairSlopes {
   double density, pressure, velocity;
 };
 
-[[nodiscard]] inline PairSlopes iwin_slopes(PairSlopes raw, double d_rho, double d_p, double d_v,
+[[gnu::always_inline]] [[nodiscard]] inline PairSlopes iwin_slopes(PairSlopes raw, double d_rho, double d_p, double d_v,
                                             double ds) {
   auto limit = [ds](double slope, double jump) {
     const double delta = slope * ds;
@@ -104,20 +126,25 @@ struct OrientedProblem {
   bool trivial = false;      ///< p_L = p_R and u_L = u_R: the star state is {p, u} (of the pair)
 };
 
-[[nodiscard]] inline OrientedProblem orient(const RiemannState& left, const RiemannState& right) {
-  if (left.pressure == right.pressure && left.normal_velocity == right.normal_velocity) {
-    return {left, right, false, true};
-  }
+[[gnu::always_inline]] [[nodiscard]] inline OrientedProblem orient(const RiemannState& left,
+                                                                  const RiemannState& right) {
+  const bool trivial =
+      (left.pressure == right.pressure) & (left.normal_velocity == right.normal_velocity);
   // Compare the left state with the mirrored right state, (p, rho, u) lexicographically.
   const bool canonical = left.pressure != right.pressure ? left.pressure < right.pressure
                          : left.density != right.density
                              ? left.density < right.density
                              : left.normal_velocity <= -right.normal_velocity;
-  if (canonical) return {left, right, false, false};
-  return {{right.density, -right.normal_velocity, 0.0, right.pressure},
-          {left.density, -left.normal_velocity, 0.0, left.pressure},
-          true,
-          false};
+  const bool mirror = !trivial & !canonical;
+  // Selects rather than returns: the SIMD pair loop must not branch.
+  return {{mirror ? right.density : left.density,
+           mirror ? -right.normal_velocity : left.normal_velocity, 0.0,
+           mirror ? right.pressure : left.pressure},
+          {mirror ? left.density : right.density,
+           mirror ? -left.normal_velocity : right.normal_velocity, 0.0,
+           mirror ? left.pressure : right.pressure},
+          mirror,
+          trivial};
 }
 
 /// The pair's star state from the solution of its oriented problem.
@@ -142,22 +169,38 @@ struct OrientedProblem {
   return pair_star(problem, solve_oriented(problem, solver, gas));
 }
 
-/// Steps 1-3: the pair's reconstructed Riemann problem along e, oriented.
+/// Calls f(std::integral_constant<SphMonotonicity, m>{}) for the scheme's monotonicity m.
+template <class F>
+decltype(auto) with_monotonicity(SphMonotonicity m, F&& f) {
+  using M = SphMonotonicity;
+  switch (m) {
+    case M::first_order:
+      return f(std::integral_constant<M, M::first_order>{});
+    case M::i02:
+      return f(std::integral_constant<M, M::i02>{});
+    default:
+      return f(std::integral_constant<M, M::iwin>{});
+  }
+}
+
+/// Steps 1-3: the pair's reconstructed Riemann problem along e, oriented. (This and the helpers
+/// above are forced inline: the force loop calls them in a SIMD loop over pairs.)
 struct PairProblem {
   OrientedProblem problem;
   bool fallback = false;  ///< a reconstructed density or pressure was reset
   bool coincident = false;  ///< r = 0: no interaction
 };
 
-[[nodiscard]] inline PairProblem pair_problem(const PairParticle& i, const PairParticle& j,
-                                              const PairScheme& scheme) {
-  PairProblem out;
+/// The monotonicity is a template parameter so that the SIMD pair loop has no switch in it.
+template <SphMonotonicity Monotonicity>
+[[gnu::always_inline]] [[nodiscard]] inline PairProblem pair_problem(const PairParticle& i,
+                                                                     const PairParticle& j,
+                                                                     const PairScheme& scheme) {
   const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
   const double r2 = dx * dx + dy * dy;
-  if (r2 == 0.0) {  // coincident particles exert no force (grad W = 0)
-    out.coincident = true;
-    return out;
-  }
+  // Coincident particles exert no force (grad W = 0); their problem below is not a number and
+  // the callers drop it. (No early return: the SIMD pair loop must not branch.)
+  const bool coincident = r2 == 0.0;
   const double r = std::sqrt(r2);
   const double ex = dx / r, ey = dy / r;
 
@@ -172,23 +215,20 @@ struct PairProblem {
   PairSlopes si = slopes_of(i), sj = slopes_of(j);
 
   // 2. Monotonicity.
-  switch (scheme.monotonicity) {
-    case SphMonotonicity::first_order:
-      si = sj = {0.0, 0.0, 0.0};
-      break;
-    case SphMonotonicity::i02:
-      if (si.velocity * sj.velocity < 0.0) si.velocity = sj.velocity = 0.0;
-      if (std::min(i.sound_speed, j.sound_speed) < 3.0 * (v_left - v_right)) {
-        si = sj = {0.0, 0.0, 0.0};
-      }
-      break;
-    case SphMonotonicity::iwin: {
-      const double d_rho = i.density - j.density, d_p = i.pressure - j.pressure;
-      const double d_v = v_right - v_left;
-      si = iwin_slopes(si, d_rho, d_p, d_v, r);
-      sj = iwin_slopes(sj, d_rho, d_p, d_v, r);
-      break;
-    }
+  if constexpr (Monotonicity == SphMonotonicity::first_order) {
+    si = sj = {0.0, 0.0, 0.0};
+  } else if constexpr (Monotonicity == SphMonotonicity::i02) {
+    const bool extremum = si.velocity * sj.velocity < 0.0;
+    si.velocity = extremum ? 0.0 : si.velocity;
+    sj.velocity = extremum ? 0.0 : sj.velocity;
+    const bool strong = std::min(i.sound_speed, j.sound_speed) < 3.0 * (v_left - v_right);
+    si = strong ? PairSlopes{0.0, 0.0, 0.0} : si;
+    sj = strong ? PairSlopes{0.0, 0.0, 0.0} : sj;
+  } else {
+    const double d_rho = i.density - j.density, d_p = i.pressure - j.pressure;
+    const double d_v = v_right - v_left;
+    si = iwin_slopes(si, d_rho, d_p, d_v, r);
+    sj = iwin_slopes(sj, d_rho, d_p, d_v, r);
   }
 
   // 3. Reconstruction to the midpoint, half a sound crossing back.
@@ -198,17 +238,20 @@ struct PairProblem {
                     j.pressure + sj.pressure * lever_j};
   RiemannState right{i.density - si.density * lever_i, v_right - si.velocity * lever_i, 0.0,
                      i.pressure - si.pressure * lever_i};
-  if (!(left.density > 0.0)) left.density = j.density, out.fallback = true;
-  if (!(right.density > 0.0)) right.density = i.density, out.fallback = true;
-  if (!(left.pressure > 0.0)) left.pressure = j.pressure, out.fallback = true;
-  if (!(right.pressure > 0.0)) right.pressure = i.pressure, out.fallback = true;
-  out.problem = orient(left, right);
-  return out;
+  const bool reset_rho_l = !(left.density > 0.0), reset_rho_r = !(right.density > 0.0);
+  const bool reset_p_l = !(left.pressure > 0.0), reset_p_r = !(right.pressure > 0.0);
+  left.density = reset_rho_l ? j.density : left.density;
+  right.density = reset_rho_r ? i.density : right.density;
+  left.pressure = reset_p_l ? j.pressure : left.pressure;
+  right.pressure = reset_p_r ? i.pressure : right.pressure;
+  const bool fallback = reset_rho_l | reset_rho_r | reset_p_l | reset_p_r;
+  return {orient(left, right), fallback, coincident};
 }
 
 /// Steps 5-7: what the pair exchanges, given the star state of its Riemann problem (step 4).
+// Forced inline: the force loop calls it in a SIMD loop over pairs.
 template <class Kernel>
-[[nodiscard]] PairExchange pair_exchange(const PairParticle& i, const PairParticle& j,
+[[gnu::always_inline]] [[nodiscard]] inline PairExchange pair_exchange(const PairParticle& i, const PairParticle& j,
                                          const PairScheme& scheme, StarState star) {
   PairExchange out;
   const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
@@ -256,7 +299,9 @@ template <class Kernel>
 template <class Kernel>
 [[nodiscard]] PairExchange gsph_pair(const PairParticle& i, const PairParticle& j,
                                      const PairScheme& scheme) {
-  const PairProblem p = pair_problem(i, j, scheme);
+  const PairProblem p = with_monotonicity(scheme.monotonicity, [&](auto monotonicity) {
+    return pair_problem<decltype(monotonicity)::value>(i, j, scheme);
+  });
   if (p.coincident) return {};
   const StarState star = pair_star(p.problem, solve_oriented(p.problem, scheme.riemann, scheme.gas));
   PairExchange out = pair_exchange<Kernel>(i, j, scheme, star);

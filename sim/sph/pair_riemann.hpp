@@ -179,11 +179,24 @@ struct SideConstants {
   return exact_star_state(left, right, g.gamma);
 }
 
-/// Many Riemann problems, solved together: add() them, solve(), read star().
+/// Many Riemann problems, solved together: add() them (or resize() and write them through
+/// problems()), solve(), read star().
 class PairRiemannBatch {
  public:
   void clear() { size_ = 0; }
   [[nodiscard]] std::size_t size() const { return size_; }
+
+  /// Problems 0 .. n - 1, to be written through problems() before solve().
+  void resize(std::size_t n) {
+    while (rho_l_.size() < n) grow();
+    size_ = n;
+  }
+  struct Problems {
+    double *rho_l, *u_l, *p_l, *rho_r, *u_r, *p_r;
+  };
+  [[nodiscard]] Problems problems() {
+    return {rho_l_.data(), u_l_.data(), p_l_.data(), rho_r_.data(), u_r_.data(), p_r_.data()};
+  }
 
   /// Adds the problem (left, right) of positive densities and pressures; returns its slot.
   std::size_t add(const RiemannState& left, const RiemannState& right) {
