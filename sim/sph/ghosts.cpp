@@ -65,12 +65,6 @@ void GhostLayer::build(ParticleArrays& p, std::size_t real, const Box& box, doub
   }
 }
 
-void GhostLayer::copy_smoothing_length(ParticleArrays& p) const {
-  const std::size_t n = source_.size();
-#pragma omp parallel for schedule(static) if (static_cast <long>(n) >= kParallelSimpleLoops)
-  for (std::size_t k = 0; k < n; ++k) p.h[real_ + k] = p.h[source_[k]];
-}
-
 void GhostLayer::copy_thermodynamics(ParticleArrays& p) const {
   const std::size_t n = source_.size();
 #pragma omp parallel for schedule(static) if (static_cast <long>(n) >= kParallelSimpleLoops)

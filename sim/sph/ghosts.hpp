@@ -34,8 +34,6 @@ class GhostLayer {
   /// the walls, copying every field from the source (mirrored where needed).
   void build(ParticleArrays& particles, std::size_t real, const Box& box, double width);
 
-  /// Copies from the sources: the smoothing length.
-  void copy_smoothing_length(ParticleArrays& particles) const;
   /// Copies from the sources: density, pressure, sound speed (scalars).
   void copy_thermodynamics(ParticleArrays& particles) const;
   /// Copies from the sources: div v and the gradients, mirrored.

@@ -188,10 +188,9 @@ void GsphSolver::sort_spatially() {
   if (real_ == 0) return;
   // Cell order of a list with cells of about one kernel support: neighbours end up close in
   // memory, so the gathers of the neighbour loops hit the cache.
-  CellList order_cells;
-  order_cells.build(particles_.x.data(), particles_.y.data(), real_,
-                    kernel_support() * min_smoothing_length());
-  particles_.permute(order_cells.order());
+  order_cells_.build(particles_.x.data(), particles_.y.data(), real_,
+                     kernel_support() * min_smoothing_length());
+  particles_.permute(order_cells_.order(), permute_scratch_);
 }
 
 template <class Kernel>
@@ -212,24 +211,42 @@ void GsphSolver::prepare() {
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
                support * min_smoothing_length());
   update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
-  ghosts_.copy_smoothing_length(particles_);
   lap(times_.smoothing_length, clock);
 
-  const double reach = support * max_smoothing_length();
-  if (reach > ghosts_.width()) {  // h grew by more than 2x: the ghost layer must widen
-    ghosts_.build(particles_, real_, box_, reach);
-    lap(times_.ghosts, clock);
-  }
+  update_neighbours_and_density<Kernel>();
+}
+
+template <class Kernel>
+void GsphSolver::update_neighbours_and_density() {
+  double clock = omp_get_wtime();
+  // The ghost layer of the new h, as wide as the neighbour lists need: a function of the real
+  // particles alone, so that a restart from a saved state rebuilds exactly these ghosts (and
+  // with them the same cell list and the same lists, in the same order: the same sums).
+  const double support = Kernel::support;
+  ghosts_.build(particles_, real_, box_, support * max_smoothing_length());
+  lap(times_.ghosts, clock);
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
                0.5 * support * min_smoothing_length());
   build_neighbour_list(cells_, particles_.x.data(), particles_.y.data(), particles_.h.data(), real_,
-                       support, neighbours_);
+                       support, neighbours_, neighbour_scratch_);
   lap(times_.neighbours, clock);
 
   summation_density<Kernel>(particles_, neighbours_);
   apply_equation_of_state(particles_, real_, gas_);
   ghosts_.copy_thermodynamics(particles_);
   lap(times_.density, clock);
+}
+
+void GsphSolver::restore(ParticleArrays particles) {
+  particles_ = std::move(particles);
+  real_ = particles_.size();
+  // Frozen particles keep the density and pressure they were given, and the sound speed that
+  // goes with them (the lattice computes it the same way); the EOS recomputes the active ones.
+  for (std::size_t i = 0; i < real_; ++i) {
+    particles_.sound_speed[i] = gas_.sound_speed(particles_.density[i], particles_.pressure[i]);
+  }
+  with_kernel(params_.kernel,
+              [&](auto kernel) { update_neighbours_and_density<decltype(kernel)>(); });
 }
 
 }  // namespace blast::sph

@@ -12,8 +12,10 @@
 //   4. walls: periodic wrap, reflection at reflecting walls, removal of active particles that
 //      left through an outflow side;
 //   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
-//   6. ghosts; pilot density with 2h and h = eta (m / rho~)^(1/2); neighbour lists; summation
-//      density; EOS (density.hpp).
+//   6. ghosts; pilot density with 2h and h = eta (m / rho~)^(1/2); ghosts again, as wide as the
+//      new h needs; neighbour lists; summation density; EOS (density.hpp). Everything from the
+//      second ghost layer on depends only on the real particles' state and h, which is what a
+//      state file holds: restore() redoes that part and a restarted run continues bit for bit.
 // Frozen boundary particles hold position, velocity, density, pressure, energy and h.
 #pragma once
 
@@ -62,6 +64,11 @@ class GsphSolver {
   /// After edit_particles(): every array has the new particle count; recomputes ghosts, h,
   /// neighbours, density and the EOS at the current positions.
   void refresh();
+  /// Replaces the real particles by saved ones (a restart): every state field and h as saved,
+  /// in the saved order. Recomputes ghosts, neighbours, density and the EOS from them without
+  /// moving, sorting or re-smoothing, exactly as the end of the step that produced them did,
+  /// so that the next steps are bit for bit those of the saved run.
+  void restore(ParticleArrays particles);
   /// Real particles: the first real_count() entries of particles() (ghosts follow).
   [[nodiscard]] std::size_t real_count() const { return real_; }
   [[nodiscard]] std::size_t ghost_count() const { return ghosts_.size(); }
@@ -77,6 +84,8 @@ class GsphSolver {
   template <class Kernel>
   void prepare();
   template <class Kernel>
+  void update_neighbours_and_density();
+  template <class Kernel>
   void step(double dt);
   void apply_walls();
   void sort_spatially();
@@ -91,7 +100,10 @@ class GsphSolver {
   SphParams params_;
   GhostLayer ghosts_;
   CellList cells_;
+  CellList order_cells_;  ///< the spatial sort's (kept: its arrays are reused every step)
+  PermuteScratch permute_scratch_;
   NeighbourList neighbours_;
+  NeighbourScratch neighbour_scratch_;
   ForceLoop forces_;
   SolverCounters counters_;
   StageTimes times_;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "sph/lattice.hpp"
 
@@ -111,6 +112,37 @@ std::vector<std::pair<std::string, double>> SphSimulation::counters() const {
           {"sph reconstructed states reset to particle values",
            static_cast<double>(c.reconstruction_fallbacks)},
           {"sph particles that left the domain", static_cast<double>(c.removed)}};
+}
+
+void SphSimulation::restore(const StateSnapshot& snapshot) {
+  if (snapshot.grid) throw std::runtime_error("the state has a grid; stand-alone SPH has none");
+  if (!snapshot.particles || snapshot.particles->id.empty()) {
+    throw std::runtime_error("the state has no particles to restore the SPH from");
+  }
+  if (snapshot.gamma != solver_.gas().gamma) {
+    throw std::runtime_error("the state's gamma " + std::to_string(snapshot.gamma) +
+                             " is not the scene's " + std::to_string(solver_.gas().gamma));
+  }
+  const StateSnapshot::Particles& s = *snapshot.particles;
+  const std::size_t n = s.id.size();
+  const std::vector<double>* fields[] = {
+      &s.position_x, &s.position_y,      &s.velocity_x, &s.velocity_y,      &s.density,
+      &s.pressure,   &s.internal_energy, &s.mass,       &s.smoothing_length};
+  for (const std::vector<double>* f : fields) {
+    if (f->size() != n) throw std::runtime_error("the state's particle arrays are incomplete");
+  }
+  if (s.region.size() != n) throw std::runtime_error("the state's particle arrays are incomplete");
+  sph::ParticleArrays p;
+  p.resize(n);
+  p.id = s.id;
+  p.x = s.position_x, p.y = s.position_y;
+  p.vx = s.velocity_x, p.vy = s.velocity_y;
+  p.density = s.density, p.pressure = s.pressure;
+  p.energy = s.internal_energy;
+  p.mass = s.mass;
+  p.h = s.smoothing_length;
+  p.region = s.region;
+  solver_.restore(std::move(p));
 }
 
 }  // namespace blast

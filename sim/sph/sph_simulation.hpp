@@ -28,6 +28,10 @@ class SphSimulation final : public Simulation {
   [[nodiscard]] std::optional<ParticleView> particles() const override;
   [[nodiscard]] std::vector<PlanItem> plan() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+  /// The saved particles replace the lattice's (restart): ids, positions, velocities, masses,
+  /// energies, regions, smoothing lengths, and the densities and pressures that frozen particles
+  /// hold, in the saved order. Throws when the state has a grid, no particles, or another gamma.
+  void restore(const StateSnapshot& snapshot) override;
 
   [[nodiscard]] sph::GsphSolver& solver() { return solver_; }
   [[nodiscard]] const sph::GsphSolver& solver() const { return solver_; }

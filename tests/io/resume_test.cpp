@@ -1,10 +1,11 @@
 // A run interrupted and resumed from its newest state ends in a state bit-identical to an
-// uninterrupted run's (FVM), whether it stopped at an output time or between outputs.
+// uninterrupted run's (FVM and SPH), whether it stopped at an output time or between outputs.
 #include <catch2/catch.hpp>
 
 #include "io/state_directory.hpp"
 #include "io/state_reader.hpp"
 #include "io_test_util.hpp"
+#include "sph/sph_simulation.hpp"
 
 using namespace blast;
 using namespace blast::test;
@@ -38,9 +39,10 @@ class StopAfterStep final : public Observer {
 };
 
 /// Runs the scene from its newest state in `dir` to the end.
+template <class Method = FvmSimulation>
 RunSummary resume(const Scene& scene, const fs::path& dir) {
   const NewestState newest = find_newest_state(dir);
-  FvmSimulation simulation(scene);
+  Method simulation(scene);
   simulation.restore(newest.state.snapshot);
   const StateSnapshot& s = newest.state.snapshot;
   return run_with_states(scene, simulation, dir, {},
@@ -61,7 +63,142 @@ void require_same_states(const fs::path& a, const fs::path& b) {
   }
 }
 
+/// Small SPH scenes with several outputs: a Sod tube one strip high (frozen boundary layers at
+/// the ends, periodic across: periodic ghosts), and a blast in a box with reflecting walls
+/// (mirror ghosts, particles near the corners), with the conduction on.
+std::string sph_tube_text() {
+  return R"([scene]
+name = "io-sph-tube"
+method = "sph"
+
+[domain]
+x = [-0.5, 0.5]
+y = [0.0, 0.04]
+cell_size = 0.01
+boundary = "outflow"
+boundary_y_low = "periodic"
+boundary_y_high = "periodic"
+
+[ambient]
+density = 1.0
+pressure = 1.0
+
+[[region]]
+shape = "half-plane"
+point = [0.0, 0.0]
+normal = [1.0, 0.0]
+density = 0.125
+pressure = 0.1
+
+[time]
+end = 0.08
+
+[output]
+times = [0.02, 0.04, 0.06]
+progress = false
+
+[probes]
+enabled = false
+
+[states]
+enabled = true
+)";
+}
+
+std::string sph_box_text() {
+  return R"([scene]
+name = "io-sph-box"
+method = "sph"
+
+[domain]
+x = [0.0, 1.0]
+y = [0.0, 1.0]
+cell_size = 0.05
+boundary = "reflect"
+
+[ambient]
+density = 1.0
+pressure = 0.01
+
+[[region]]
+shape = "circle"
+center = [0.4, 0.55]
+radius = 0.15
+density = 1.0
+pressure = 1.0
+
+[sph]
+g1 = 0.1
+
+[time]
+end = 0.12
+
+[output]
+times = [0.03, 0.06, 0.09]
+progress = false
+
+[probes]
+enabled = false
+
+[states]
+enabled = true
+)";
+}
+
+/// Runs the SPH scene uninterrupted, then stopped (at its second output, or after step 5) and
+/// resumed, and requires the two series of states to be bit-identical.
+void check_sph_resume(const std::string& text, const std::string& name, bool at_output) {
+  const Scene scene = parse_scene(text, name + ".toml");
+  const fs::path whole = fresh_directory(name + "-whole"), parts = fresh_directory(name + "-parts");
+  SphSimulation uninterrupted(scene);
+  const RunSummary reference = run_with_states(scene, uninterrupted, whole);
+  REQUIRE(reference.outcome.completed);
+  REQUIRE(reference.steps > 8);  // several steps on each side of the interruption
+
+  SphSimulation first(scene);
+  std::vector<std::unique_ptr<Observer>> stop;
+  if (at_output) {
+    stop.push_back(std::make_unique<StopAtOutput>(2));
+  } else {
+    stop.push_back(std::make_unique<StopAfterStep>(5));
+  }
+  const RunSummary stopped = run_with_states(scene, first, parts, std::move(stop));
+  REQUIRE(stopped.outcome.interrupted);
+  REQUIRE(stopped.steps < reference.steps);
+
+  const RunSummary resumed = resume<SphSimulation>(scene, parts);
+  REQUIRE(resumed.outcome.completed);
+  CHECK(resumed.steps == reference.steps);
+  require_same_states(whole, parts);
+}
+
 }  // namespace
+
+TEST_CASE("an SPH run stopped and resumed ends bit-identical", "[io][sph]") {
+  SECTION("tube, stopped at an output") { check_sph_resume(sph_tube_text(), "io-sph-tube", true); }
+  SECTION("tube, stopped between outputs") {
+    check_sph_resume(sph_tube_text(), "io-sph-tube-step", false);
+  }
+  SECTION("box with reflecting walls, stopped between outputs") {
+    check_sph_resume(sph_box_text(), "io-sph-box", false);
+  }
+}
+
+TEST_CASE("restoring SPH from a state without particles or of another gamma is refused",
+          "[io][sph]") {
+  const Scene scene = parse_scene(sph_tube_text(), "io-sph-tube.toml");
+  SphSimulation simulation(scene);
+  StateSnapshot none;
+  CHECK_THROWS_WITH(simulation.restore(none), Catch::Contains("no particles"));
+  StateSnapshot grid;
+  grid.grid = StateSnapshot::Grid{};
+  CHECK_THROWS_WITH(simulation.restore(grid), Catch::Contains("has a grid"));
+  StateSnapshot other;
+  other.gamma = 5.0 / 3.0;
+  other.particles = StateSnapshot::Particles{};
+  other.particles->id = {0};
+  CHECK_THROWS_WITH(simulation.restore(other), Catch::Contains("gamma"));
+}
 
 TEST_CASE("a run stopped at its second output and resumed ends bit-identical", "[io]") {
   const Scene scene = blast_scene();
