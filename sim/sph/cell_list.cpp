@@ -32,7 +32,8 @@ void CellList::build(const double* x, const double* y, std::size_t n, double cel
   ny_ = static_cast<int>((y_max - y_min) * inv_cell_) + 1;
 
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-  std::vector<std::uint32_t> cell_of(n);
+  std::vector<std::uint32_t>& cell_of = cell_of_;
+  cell_of.resize(n);
   cell_start_.assign(cells + 1, 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t c =
@@ -43,7 +44,8 @@ void CellList::build(const double* x, const double* y, std::size_t n, double cel
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   // Stable counting sort: within a cell, points keep their index order.
-  std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+  std::vector<std::uint32_t>& next = next_;
+  next.assign(cell_start_.begin(), cell_start_.end() - 1);
   order_.resize(n);
   for (std::size_t k = 0; k < n; ++k) order_[next[cell_of[k]]++] = static_cast<std::uint32_t>(k);
   sorted_x_.resize(n);

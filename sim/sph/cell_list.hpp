@@ -86,6 +86,7 @@ class CellList {
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> sorted_cell_;
   std::vector<double> sorted_x_, sorted_y_;
+  std::vector<std::uint32_t> cell_of_, next_;  ///< build()'s work arrays, kept for the next build
 };
 
 }  // namespace blast::sph

@@ -131,10 +131,13 @@ struct OrientedProblem {
   const bool trivial =
       (left.pressure == right.pressure) & (left.normal_velocity == right.normal_velocity);
   // Compare the left state with the mirrored right state, (p, rho, u) lexicographically.
-  const bool canonical = left.pressure != right.pressure ? left.pressure < right.pressure
-                         : left.density != right.density
-                             ? left.density < right.density
-                             : left.normal_velocity <= -right.normal_velocity;
+  // (Written as and/or of comparisons: GCC cannot vectorise a select between two masks.)
+  const bool p_differs = left.pressure != right.pressure;
+  const bool rho_differs = left.density != right.density;
+  const bool canonical =
+      (p_differs & (left.pressure < right.pressure)) |
+      (!p_differs & rho_differs & (left.density < right.density)) |
+      (!p_differs & !rho_differs & (left.normal_velocity <= -right.normal_velocity));
   const bool mirror = !trivial & !canonical;
   // Selects rather than returns: the SIMD pair loop must not branch.
   return {{mirror ? right.density : left.density,

@@ -31,13 +31,14 @@ void gather(const CellList& cells, double xi, double yi, double hi, double suppo
 }  // namespace
 
 void build_neighbour_list(const CellList& cells, const double* x, const double* y, const double* h,
-                          std::size_t owners, double support, NeighbourList& list) {
+                          std::size_t owners, double support, NeighbourList& list,
+                          NeighbourScratch& scratch) {
   const std::vector<std::uint32_t>& order = cells.order();
   const long points = static_cast<long>(cells.size());
   const long count = static_cast<long>(owners);
 
   // 1. Every point's gather list (ghosts too: a ghost of large h can reach a real particle).
-  NeighbourList own;
+  NeighbourList& own = scratch.own;
   own.offset.assign(static_cast<std::size_t>(points) + 1, 0);
 #pragma omp parallel for schedule(static, 512) if (points >= kParallelPairLoops)
   for (long a = 0; a < points; ++a) {
@@ -57,12 +58,13 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
   }
 
   // 2. Pairs (b, a) where a gathered owner b but b's own support does not reach a.
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> reverse;
+  auto& reverse = scratch.reverse;
 #pragma omp parallel if (points >= kParallelPairLoops)
   {
 #pragma omp single
     reverse.resize(static_cast<std::size_t>(omp_get_num_threads()));
     auto& mine = reverse[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
 #pragma omp for schedule(static, 512)
     for (long a = 0; a < points; ++a) {
       for (std::uint32_t n = own.offset[a]; n < own.offset[a + 1]; ++n) {
@@ -77,7 +79,8 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
   }
 
   // 3. Each owner's list: its gather list, then its reverse pairs.
-  std::vector<std::uint32_t> extra(owners + 1, 0);
+  std::vector<std::uint32_t>& extra = scratch.extra;
+  extra.assign(owners + 1, 0);
   for (const auto& part : reverse) {
     for (const auto& [b, a] : part) ++extra[b + 1];
   }
@@ -91,7 +94,8 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
     std::copy(own.index.begin() + own.offset[i], own.index.begin() + own.offset[i + 1],
               list.index.begin() + list.offset[i]);
   }
-  std::vector<std::uint32_t> next(owners);
+  std::vector<std::uint32_t>& next = scratch.next;
+  next.resize(owners);
   for (std::size_t i = 0; i < owners; ++i) {
     next[i] = list.offset[i] + (own.offset[i + 1] - own.offset[i]);
   }

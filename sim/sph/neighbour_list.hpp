@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sph/cell_list.hpp"
@@ -20,8 +21,25 @@ struct NeighbourList {
   [[nodiscard]] std::size_t pairs() const { return index.size(); }
 };
 
+/// The intermediate arrays of build_neighbour_list, kept by a caller that builds lists every
+/// step so that the step allocates (and the kernel zero-fills fresh pages) only while they grow.
+struct NeighbourScratch {
+  NeighbourList own;  ///< every point's gather list
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> reverse;  ///< per thread
+  std::vector<std::uint32_t> extra, next;
+};
+
 /// Lists for owners 0 .. owners - 1 among all points of `cells` (built on x, y, any cell size).
 void build_neighbour_list(const CellList& cells, const double* x, const double* y, const double* h,
-                          std::size_t owners, double support, NeighbourList& list);
+                          std::size_t owners, double support, NeighbourList& list,
+                          NeighbourScratch& scratch);
+
+/// As above, with scratch arrays of its own.
+inline void build_neighbour_list(const CellList& cells, const double* x, const double* y,
+                                 const double* h, std::size_t owners, double support,
+                                 NeighbourList& list) {
+  NeighbourScratch scratch;
+  build_neighbour_list(cells, x, y, h, owners, support, list, scratch);
+}
 
 }  // namespace blast::sph

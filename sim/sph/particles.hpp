@@ -20,6 +20,14 @@ namespace blast::sph {
 inline constexpr long kParallelPairLoops = 1024;
 inline constexpr long kParallelSimpleLoops = 32768;
 
+/// Work arrays of ParticleArrays::permute, one per element type, kept by a caller that sorts
+/// every step (each permuted array swaps its storage with the matching one).
+struct PermuteScratch {
+  std::vector<double> real;
+  std::vector<std::int64_t> integer;
+  std::vector<std::int8_t> tag;
+};
+
 struct ParticleArrays {
   // --- state, carried from step to step ---
   std::vector<std::int64_t> id;     ///< stable across reordering, injection and removal
@@ -68,6 +76,8 @@ struct ParticleArrays {
 
   /// Reorders the first order.size() particles: new index k takes old index order[k].
   void permute(const std::vector<std::uint32_t>& order);
+  /// As permute(order), reusing the scratch arrays' storage.
+  void permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
 
   /// Keeps the first `count` particles whose keep[k] is true (in order); drops the rest.
   void compact(const std::vector<char>& keep, std::size_t count);
