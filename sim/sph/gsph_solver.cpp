@@ -207,9 +207,10 @@ void GsphSolver::prepare() {
   lap(times_.ghosts, clock);
 
   // Pilot density with 2h, then h (Eqs. 19-20). Queries of radius 2 support h_i span about
-  // five cells of support h_min per axis.
+  // nine cells of support h_min / 2 per axis: the scanned square hugs the circle more closely
+  // than five cells twice as wide (about 400 candidates for 250 inside, not 500).
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
-               support * min_smoothing_length());
+               0.5 * support * min_smoothing_length());
   update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
   lap(times_.smoothing_length, clock);
 
