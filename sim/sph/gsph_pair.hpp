@@ -8,10 +8,10 @@
 //   3. Reconstruction at the midpoint (s* = 0), shifted back half a sound crossing for second
 //      order in time: q_L = q_j + slope_j (ds - c_j dt) / 2, q_R = q_i - slope_i (ds - c_i dt) / 2;
 //      a non-positive density or pressure falls back to the particle value (and is counted).
-//   4. (p*, u*) from the exact solver shared with the FVM (or HLLC), in a canonical orientation
-//      of the pair (see pair_star_state). Equal pressures and normal velocities (uniform gas, a
-//      bare contact) are answered directly: {p, u} is the exact solution, and it is what the
-//      exact solver returns bit for bit.
+//   4. (p*, u*) from the exact solver (pair_riemann.hpp: the FVM's method, cheaper) or HLLC, in a
+//      canonical orientation of the pair (see pair_star_state). Equal pressures and normal
+//      velocities (uniform gas, a bare contact) are answered directly: {p, u} is the exact
+//      solution, and it is what the exact solver returns bit for bit.
 //   5. Specific volume: linear, C = (1/rho_i - 1/rho_j) / ds, D = (1/rho_i + 1/rho_j) / 2,
 //      V^2(h) = h^2 C^2 / 4 + D^2; or delta, V^2 = 1 / rho^2.
 //   6. G = V^2(h_i) grad_i W(r, h_i) + V^2(h_j) grad_i W(r, h_j). We use h, as PySPH (the paper's
@@ -28,9 +28,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 #include "riemann/exact.hpp"
 #include "riemann/hllc.hpp"
+#include "sph/pair_riemann.hpp"
 #include "sph/particles.hpp"
 #include "sph/sph_params.hpp"
 
@@ -44,11 +46,32 @@ struct PairParticle {
   double grad_vx_x, grad_vx_y, grad_vy_x, grad_vy_y;
 };
 
+/// The arrays pair_particle() reads, as plain pointers: inside a SIMD loop the compiler cannot
+/// tell that stores to other arrays leave a std::vector's own pointer alone.
+struct PairFields {
+  const double *x, *y, *vx, *vy, *density, *pressure, *sound_speed, *energy, *h, *div_v;
+  const double *grad_rho_x, *grad_rho_y, *grad_p_x, *grad_p_y;
+  const double *grad_vx_x, *grad_vx_y, *grad_vy_x, *grad_vy_y;
+
+  explicit PairFields(const ParticleArrays& p)
+      : x(p.x.data()), y(p.y.data()), vx(p.vx.data()), vy(p.vy.data()),
+        density(p.density.data()), pressure(p.pressure.data()),
+        sound_speed(p.sound_speed.data()), energy(p.energy.data()), h(p.h.data()),
+        div_v(p.div_v.data()), grad_rho_x(p.grad_rho_x.data()), grad_rho_y(p.grad_rho_y.data()),
+        grad_p_x(p.grad_p_x.data()), grad_p_y(p.grad_p_y.data()), grad_vx_x(p.grad_vx_x.data()),
+        grad_vx_y(p.grad_vx_y.data()), grad_vy_x(p.grad_vy_x.data()),
+        grad_vy_y(p.grad_vy_y.data()) {}
+
+  [[gnu::always_inline]] [[nodiscard]] PairParticle operator[](std::size_t k) const {
+    return {x[k],          y[k],           vx[k],       vy[k],       density[k],
+            pressure[k],   sound_speed[k], energy[k],   h[k],        div_v[k],
+            grad_rho_x[k], grad_rho_y[k],  grad_p_x[k], grad_p_y[k], grad_vx_x[k],
+            grad_vx_y[k],  grad_vy_x[k],   grad_vy_y[k]};
+  }
+};
+
 [[nodiscard]] inline PairParticle pair_particle(const ParticleArrays& p, std::size_t k) {
-  return {p.x[k],          p.y[k],           p.vx[k],       p.vy[k],       p.density[k],
-          p.pressure[k],   p.sound_speed[k], p.energy[k],   p.h[k],        p.div_v[k],
-          p.grad_rho_x[k], p.grad_rho_y[k],  p.grad_p_x[k], p.grad_p_y[k], p.grad_vx_x[k],
-          p.grad_vx_y[k],  p.grad_vy_x[k],   p.grad_vy_y[k]};
+  return PairFields(p)[k];
 }
 
 /// The scheme's choices and the step, fixed for one force evaluation.
@@ -56,7 +79,7 @@ struct PairScheme {
   SphMonotonicity monotonicity = SphMonotonicity::iwin;
   SphInterpolation interpolation = SphInterpolation::linear;
   RiemannSolverKind riemann = RiemannSolverKind::exact;
-  double gamma = 1.4;
+  GammaConstants gas{1.4};
   double g1 = 0.25, g2 = 0.5;
   double dt = 0.0;
 };
@@ -71,12 +94,12 @@ struct PairExchange {
 };
 
 /// S(a, b, c) of Iwasaki & Inutsuka (2011): sign min(2|a|, |b|, 2|c|) if a, b, c share a sign.
-[[nodiscard]] inline double iwin_limit(double a, double b, double c) {
-  const bool positive = a > 0.0 && b > 0.0 && c > 0.0;
-  const bool negative = a < 0.0 && b < 0.0 && c < 0.0;
-  if (!positive && !negative) return 0.0;
-  const double magnitude = std::min({2.0 * std::abs(a), std::abs(b), 2.0 * std::abs(c)});
-  return positive ? magnitude : -magnitude;
+[[gnu::always_inline]] [[nodiscard]] inline double iwin_limit(double a, double b, double c) {
+  // Written without branches (& not &&, selects not returns), for the SIMD pair loop.
+  const bool positive = (a > 0.0) & (b > 0.0) & (c > 0.0);
+  const bool negative = (a < 0.0) & (b < 0.0) & (c < 0.0);
+  const double magnitude = std::min(std::min(2.0 * std::abs(a), std::abs(b)), 2.0 * std::abs(c));
+  return positive ? magnitude : negative ? -magnitude : 0.0;
 }
 
 /// Slopes along e at one particle of the pair.
@@ -84,7 +107,7 @@ struct PairSlopes {
   double density, pressure, velocity;
 };
 
-[[nodiscard]] inline PairSlopes iwin_slopes(PairSlopes raw, double d_rho, double d_p, double d_v,
+[[gnu::always_inline]] [[nodiscard]] inline PairSlopes iwin_slopes(PairSlopes raw, double d_rho, double d_p, double d_v,
                                             double ds) {
   auto limit = [ds](double slope, double jump) {
     const double delta = slope * ds;
@@ -93,38 +116,94 @@ struct PairSlopes {
   return {limit(raw.density, d_rho), limit(raw.pressure, d_p), limit(raw.velocity, d_v)};
 }
 
-/// The star state of the pair's Riemann problem. The problem and its mirror image (left and
-/// right swapped, velocities negated) have the same solution with u* negated; solving always
-/// the one of the two in a canonical orientation makes that hold bit for bit, whatever the
-/// solver's own rounding (HLLC's is not mirror-exact).
-[[nodiscard]] inline StarState pair_star_state(const RiemannState& left, const RiemannState& right,
-                                               RiemannSolverKind solver, double gamma) {
-  if (left.pressure == right.pressure && left.normal_velocity == right.normal_velocity) {
-    return {left.pressure, left.normal_velocity};
-  }
-  auto solve = [&](const RiemannState& l, const RiemannState& r) {
-    return solver == RiemannSolverKind::exact ? exact_star_state(l, r, gamma)
-                                              : hllc_star_state(l, r, gamma);
-  };
+/// The pair's Riemann problem as it is solved. The problem and its mirror image (left and right
+/// swapped, velocities negated) have the same solution with u* negated; solving always the one
+/// of the two in a canonical orientation makes that hold bit for bit, whatever the solver's own
+/// rounding (HLLC's is not mirror-exact). Equal pressures and normal velocities need no solver.
+struct OrientedProblem {
+  RiemannState left, right;  ///< canonical orientation
+  bool mirrored = false;     ///< u* of the pair is -u* of (left, right)
+  bool trivial = false;      ///< p_L = p_R and u_L = u_R: the star state is {p, u} (of the pair)
+};
+
+[[gnu::always_inline]] [[nodiscard]] inline OrientedProblem orient(const RiemannState& left,
+                                                                  const RiemannState& right) {
+  const bool trivial =
+      (left.pressure == right.pressure) & (left.normal_velocity == right.normal_velocity);
   // Compare the left state with the mirrored right state, (p, rho, u) lexicographically.
-  const bool canonical = left.pressure != right.pressure ? left.pressure < right.pressure
-                         : left.density != right.density
-                             ? left.density < right.density
-                             : left.normal_velocity <= -right.normal_velocity;
-  if (canonical) return solve(left, right);
-  const RiemannState mirrored_left{right.density, -right.normal_velocity, 0.0, right.pressure};
-  const RiemannState mirrored_right{left.density, -left.normal_velocity, 0.0, left.pressure};
-  const StarState star = solve(mirrored_left, mirrored_right);
-  return {star.pressure, -star.velocity};
+  // (Written as and/or of comparisons: GCC cannot vectorise a select between two masks.)
+  const bool p_differs = left.pressure != right.pressure;
+  const bool rho_differs = left.density != right.density;
+  const bool canonical =
+      (p_differs & (left.pressure < right.pressure)) |
+      (!p_differs & rho_differs & (left.density < right.density)) |
+      (!p_differs & !rho_differs & (left.normal_velocity <= -right.normal_velocity));
+  const bool mirror = !trivial & !canonical;
+  // Selects rather than returns: the SIMD pair loop must not branch.
+  return {{mirror ? right.density : left.density,
+           mirror ? -right.normal_velocity : left.normal_velocity, 0.0,
+           mirror ? right.pressure : left.pressure},
+          {mirror ? left.density : right.density,
+           mirror ? -left.normal_velocity : right.normal_velocity, 0.0,
+           mirror ? left.pressure : right.pressure},
+          mirror,
+          trivial};
 }
 
-template <class Kernel>
-[[nodiscard]] PairExchange gsph_pair(const PairParticle& i, const PairParticle& j,
-                                     const PairScheme& scheme) {
-  PairExchange out;
+/// The pair's star state from the solution of its oriented problem.
+[[nodiscard]] inline StarState pair_star(const OrientedProblem& problem, StarState solved) {
+  if (problem.trivial) return {problem.left.pressure, problem.left.normal_velocity};
+  return problem.mirrored ? StarState{solved.pressure, -solved.velocity} : solved;
+}
+
+[[nodiscard]] inline StarState solve_oriented(const OrientedProblem& problem,
+                                              RiemannSolverKind solver, const GammaConstants& gas) {
+  if (problem.trivial) return {};
+  return solver == RiemannSolverKind::exact
+             ? pair_exact_star_state(problem.left, problem.right, gas)
+             : hllc_star_state(problem.left, problem.right, gas.gamma);
+}
+
+/// The star state of the pair's Riemann problem (left: j, right: i).
+[[nodiscard]] inline StarState pair_star_state(const RiemannState& left, const RiemannState& right,
+                                               RiemannSolverKind solver,
+                                               const GammaConstants& gas) {
+  const OrientedProblem problem = orient(left, right);
+  return pair_star(problem, solve_oriented(problem, solver, gas));
+}
+
+/// Calls f(std::integral_constant<SphMonotonicity, m>{}) for the scheme's monotonicity m.
+template <class F>
+decltype(auto) with_monotonicity(SphMonotonicity m, F&& f) {
+  using M = SphMonotonicity;
+  switch (m) {
+    case M::first_order:
+      return f(std::integral_constant<M, M::first_order>{});
+    case M::i02:
+      return f(std::integral_constant<M, M::i02>{});
+    default:
+      return f(std::integral_constant<M, M::iwin>{});
+  }
+}
+
+/// Steps 1-3: the pair's reconstructed Riemann problem along e, oriented. (This and the helpers
+/// above are forced inline: the force loop calls them in a SIMD loop over pairs.)
+struct PairProblem {
+  OrientedProblem problem;
+  bool fallback = false;  ///< a reconstructed density or pressure was reset
+  bool coincident = false;  ///< r = 0: no interaction
+};
+
+/// The monotonicity is a template parameter so that the SIMD pair loop has no switch in it.
+template <SphMonotonicity Monotonicity>
+[[gnu::always_inline]] [[nodiscard]] inline PairProblem pair_problem(const PairParticle& i,
+                                                                     const PairParticle& j,
+                                                                     const PairScheme& scheme) {
   const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
   const double r2 = dx * dx + dy * dy;
-  if (r2 == 0.0) return out;  // coincident particles exert no force (grad W = 0)
+  // Coincident particles exert no force (grad W = 0); their problem below is not a number and
+  // the callers drop it. (No early return: the SIMD pair loop must not branch.)
+  const bool coincident = r2 == 0.0;
   const double r = std::sqrt(r2);
   const double ex = dx / r, ey = dy / r;
 
@@ -139,23 +218,20 @@ template <class Kernel>
   PairSlopes si = slopes_of(i), sj = slopes_of(j);
 
   // 2. Monotonicity.
-  switch (scheme.monotonicity) {
-    case SphMonotonicity::first_order:
-      si = sj = {0.0, 0.0, 0.0};
-      break;
-    case SphMonotonicity::i02:
-      if (si.velocity * sj.velocity < 0.0) si.velocity = sj.velocity = 0.0;
-      if (std::min(i.sound_speed, j.sound_speed) < 3.0 * (v_left - v_right)) {
-        si = sj = {0.0, 0.0, 0.0};
-      }
-      break;
-    case SphMonotonicity::iwin: {
-      const double d_rho = i.density - j.density, d_p = i.pressure - j.pressure;
-      const double d_v = v_right - v_left;
-      si = iwin_slopes(si, d_rho, d_p, d_v, r);
-      sj = iwin_slopes(sj, d_rho, d_p, d_v, r);
-      break;
-    }
+  if constexpr (Monotonicity == SphMonotonicity::first_order) {
+    si = sj = {0.0, 0.0, 0.0};
+  } else if constexpr (Monotonicity == SphMonotonicity::i02) {
+    const bool extremum = si.velocity * sj.velocity < 0.0;
+    si.velocity = extremum ? 0.0 : si.velocity;
+    sj.velocity = extremum ? 0.0 : sj.velocity;
+    const bool strong = std::min(i.sound_speed, j.sound_speed) < 3.0 * (v_left - v_right);
+    si = strong ? PairSlopes{0.0, 0.0, 0.0} : si;
+    sj = strong ? PairSlopes{0.0, 0.0, 0.0} : sj;
+  } else {
+    const double d_rho = i.density - j.density, d_p = i.pressure - j.pressure;
+    const double d_v = v_right - v_left;
+    si = iwin_slopes(si, d_rho, d_p, d_v, r);
+    sj = iwin_slopes(sj, d_rho, d_p, d_v, r);
   }
 
   // 3. Reconstruction to the midpoint, half a sound crossing back.
@@ -165,13 +241,27 @@ template <class Kernel>
                     j.pressure + sj.pressure * lever_j};
   RiemannState right{i.density - si.density * lever_i, v_right - si.velocity * lever_i, 0.0,
                      i.pressure - si.pressure * lever_i};
-  if (!(left.density > 0.0)) left.density = j.density, out.fallback = true;
-  if (!(right.density > 0.0)) right.density = i.density, out.fallback = true;
-  if (!(left.pressure > 0.0)) left.pressure = j.pressure, out.fallback = true;
-  if (!(right.pressure > 0.0)) right.pressure = i.pressure, out.fallback = true;
+  const bool reset_rho_l = !(left.density > 0.0), reset_rho_r = !(right.density > 0.0);
+  const bool reset_p_l = !(left.pressure > 0.0), reset_p_r = !(right.pressure > 0.0);
+  left.density = reset_rho_l ? j.density : left.density;
+  right.density = reset_rho_r ? i.density : right.density;
+  left.pressure = reset_p_l ? j.pressure : left.pressure;
+  right.pressure = reset_p_r ? i.pressure : right.pressure;
+  const bool fallback = reset_rho_l | reset_rho_r | reset_p_l | reset_p_r;
+  return {orient(left, right), fallback, coincident};
+}
 
-  // 4. The Riemann problem along e.
-  const StarState star = pair_star_state(left, right, scheme.riemann, scheme.gamma);
+/// Steps 5-7: what the pair exchanges, given the star state of its Riemann problem (step 4).
+// Forced inline: the force loop calls it in a SIMD loop over pairs.
+template <class Kernel>
+[[gnu::always_inline]] [[nodiscard]] inline PairExchange pair_exchange(const PairParticle& i, const PairParticle& j,
+                                         const PairScheme& scheme, StarState star) {
+  PairExchange out;
+  const double dx = i.x - j.x, dy = i.y - j.y;  // x_ij
+  const double r2 = dx * dx + dy * dy;
+  if (r2 == 0.0) return out;
+  const double r = std::sqrt(r2);
+  const double ex = dx / r, ey = dy / r;
 
   // 5. Specific-volume interpolation.
   double volume2_i, volume2_j;
@@ -205,6 +295,20 @@ template <class Kernel>
     out.heat = (coefficient(i) + coefficient(j)) * (i.energy - j.energy) * (r2 * f_mean) /
                (rho_mean * (r2 + 0.01 * h_mean * h_mean));
   }
+  return out;
+}
+
+/// The whole pair, steps 1-7 (the force loop runs the same steps with step 4 batched).
+template <class Kernel>
+[[nodiscard]] PairExchange gsph_pair(const PairParticle& i, const PairParticle& j,
+                                     const PairScheme& scheme) {
+  const PairProblem p = with_monotonicity(scheme.monotonicity, [&](auto monotonicity) {
+    return pair_problem<decltype(monotonicity)::value>(i, j, scheme);
+  });
+  if (p.coincident) return {};
+  const StarState star = pair_star(p.problem, solve_oriented(p.problem, scheme.riemann, scheme.gas));
+  PairExchange out = pair_exchange<Kernel>(i, j, scheme, star);
+  out.fallback = p.fallback;
   return out;
 }
 
