@@ -52,6 +52,15 @@ std::string describe_outputs(const Scene& scene, const std::filesystem::path& di
   if (scene.probes.enabled) {
     out << "  probes.csv (every " << scene.probes.every_steps << " steps and at outputs)\n";
   }
+  if (scene.timestep.rule == TimestepRule::paper) {
+    out << "time step     Eq. 25: at most " << scene.timestep.dt_initial << " s x n^2 on step n "
+        << "until " << scene.timestep.schedule_end << " s, then CFL\n";
+  }
+  if (scene.domain.symmetry == DomainSymmetry::quadrant) {
+    out << "symmetry      quadrant: x >= " << 0.5 * (scene.domain.x_min + scene.domain.x_max)
+        << ", y >= " << 0.5 * (scene.domain.y_min + scene.domain.y_max)
+        << " with mirror walls on the inner sides\n";
+  }
   const auto& times = time_control.schedule().times();
   out << "output times  " << times.size() << " (";
   for (std::size_t k = 0; k < times.size() && k < 6; ++k) out << (k ? ", " : "") << times[k];
