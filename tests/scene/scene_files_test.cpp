@@ -73,8 +73,10 @@ TEST_CASE("the 2D Riemann problem has four quadrant states", "[scene][files]") {
 
 TEST_CASE("the paper's blasts (Table 1)", "[scene][files]") {
   const Scene one = shipped("blast-1kt-fvm"), ten = shipped("blast-10kt-fvm");
+  // Up to 150 m and 250 m at 20 cm: the growing domain enlarges them only as the shock needs.
+  CHECK(one.domain.cells_x() == 750);
+  CHECK(ten.domain.cells_x() == 1250);
   for (const Scene* s : {&one, &ten}) {
-    CHECK(s->domain.cells_x() == 500);
     CHECK(s->ambient.pressure == 102000.0);
     CHECK(s->fvm.limiter == SlopeLimiter::mc_fourth_order);
     CHECK(s->output.times == std::vector{18e-6, 100e-6, 225e-6, 631e-6, 1e-3});
