@@ -76,6 +76,8 @@ SphSimulation::SphSimulation(const Scene& scene)
   solver_ = std::make_unique<sph::GsphSolver>(
       std::move(particles), sph::Box{box.x_min, box.x_max, box.y_min, box.y_max, box.boundary},
       IdealGas{scene.gamma}, scene.sph);
+  // The solver's first h may already need a wider box (mirror ghosts).
+  if (growth_) grow_while_near_edge();
 }
 
 Domain SphSimulation::current_box() const {
@@ -100,12 +102,31 @@ void SphSimulation::advance(double dt) {
   if (growth_) grow_while_near_edge();
 }
 
+bool SphSimulation::narrower_than_mirror_ghosts() const {
+  // A mirror wall's ghosts reach 2 support h_max (the pilot density) from it, and the box must
+  // be wider than that (sph/ghosts.cpp). The charge's edge particles get large h (a mass of
+  // rho_charge dx^2 among ambient neighbours): a quadrant's first window may be too narrow.
+  // Twice that reach leaves room for h to grow within a step.
+  const sph::ParticleArrays& particles = solver_->particles();
+  double h_max = 0.0;
+  for (std::size_t k = 0; k < solver_->real_count(); ++k) h_max = std::max(h_max, particles.h[k]);
+  const double reach = 4.0 * solver_->kernel_support() * h_max;
+  const Domain box = current_box();
+  auto mirrored = [&](Side s) { return box.boundary[static_cast<int>(s)] == BoundaryKind::reflect; };
+  return ((mirrored(Side::x_low) || mirrored(Side::x_high)) && box.x_max - box.x_min <= reach) ||
+         ((mirrored(Side::y_low) || mirrored(Side::y_high)) && box.y_max - box.y_min <= reach);
+}
+
 void SphSimulation::grow_while_near_edge() {
   const DomainGrowthParams& p = scene_.growth;
-  while (sph::particle_disturbance_near_edge(solver_->particles(), solver_->real_count(),
-                                             current_box(), p.margin_cells * spacing_,
-                                             p.threshold * ambient_sound_speed_,
-                                             growth_->growable_sides())) {
+  while (true) {
+    const bool narrow = narrower_than_mirror_ghosts();
+    if (!narrow && !sph::particle_disturbance_near_edge(
+                       solver_->particles(), solver_->real_count(), current_box(),
+                       p.margin_cells * spacing_, p.threshold * ambient_sound_speed_,
+                       growth_->growable_sides())) {
+      break;
+    }
     const Domain old_box = current_box();
     if (!growth_->grow()) break;
     const Domain box = current_box();
@@ -116,9 +137,13 @@ void SphSimulation::grow_while_near_edge() {
     event.precision(9);
     event << "step " << steps_ << ", t = " << time_ << ": domain grown to " << growth_->size()
           << " ([" << box.x_min << ", " << box.x_max << "] x [" << box.y_min << ", " << box.y_max
-          << "], " << solver_->real_count() << " particles): a particle within "
-          << p.margin_cells << " spacings of an edge moves faster than " << p.threshold
-          << " x the ambient sound speed";
+          << "], " << solver_->real_count() << " particles): ";
+    if (narrow) {
+      event << "the mirror walls' ghosts need a wider box";
+    } else {
+      event << "a particle within " << p.margin_cells << " spacings of an edge moves faster than "
+            << p.threshold << " x the ambient sound speed";
+    }
     events_.push_back(event.str());
   }
 }

@@ -47,6 +47,8 @@ class SphSimulation final : public Simulation {
 
  private:
   void grow_while_near_edge();
+  /// Whether the box is too narrow for the mirror ghosts of its reflecting walls.
+  [[nodiscard]] bool narrower_than_mirror_ghosts() const;
 
   Scene scene_;  ///< for laying new lattice rows when the domain grows
   double spacing_;
