@@ -6,7 +6,8 @@ blast_add_test(test_io io
   resume_test.cpp
   state_params_test.cpp
   io_cli_test.cpp
-  replay_test.cpp)
+  replay_test.cpp
+  growing_states_test.cpp)
 target_link_libraries(test_io PRIVATE blast_io)
 target_compile_definitions(test_io PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
 add_dependencies(test_io blast)
