@@ -179,7 +179,7 @@ void check_quadrant_region(SectionReader& in, const Region& r, const Domain& d) 
   }
 }
 
-Domain read_domain(Context& ctx) {
+Domain read_domain(Context& ctx, Method method) {
   SectionReader in = ctx.reader("domain");
   Domain d;
   auto x = in.real_array<2>("x");
@@ -221,6 +221,13 @@ Domain read_domain(Context& ctx) {
                         std::string(boundary_name(d.boundary[high])) + " (high)");
   }
   d.symmetry = in.string("symmetry") == "quadrant" ? DomainSymmetry::quadrant : DomainSymmetry::none;
+  if (d.symmetry == DomainSymmetry::quadrant && method == Method::hybrid) {
+    // hybrid/grid_transfer deposits a particle's share across a wall into the wall cell with
+    // its own normal velocity, where the mirror particle would bring the opposite one: measured
+    // 4.4e-3 off the full domain in density after 5 steps of scenes/seed-blast.toml.
+    in.problem("symmetry", "symmetry = \"quadrant\" is not available for method \"hybrid\" (its "
+                           "particle deposit does not mirror at reflecting walls yet)");
+  }
   if (d.symmetry == DomainSymmetry::quadrant) ok = check_quadrant_domain(in, d, ok) && ok;
   ctx.domain_ok = ok;
   return d;
@@ -430,7 +437,7 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   Context ctx{root, source_name, log, {}};
   check_top_level(ctx);
   read_scene_section(ctx, scene);
-  scene.domain = read_domain(ctx);
+  scene.domain = read_domain(ctx, scene.method);
   scene.gamma = ctx.reader("gas").real("gamma");
   scene.ambient = read_ambient(ctx, scene.domain);
   scene.regions = read_regions(ctx, scene.gamma, scene.domain);

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "domain/symmetry.hpp"
 #include "run/fvm_simulation.hpp"
@@ -184,4 +186,24 @@ TEST_CASE("symmetry = \"quadrant\": a problem that is not mirror-symmetric is an
              Catch::Contains("q.toml:12: [region.0] a half-plane is not mirror-symmetric"));
   CHECK_THAT(error_of(even, centred + "velocity_x = 1.0\n"),
              Catch::Contains("q.toml:17: [region.0] velocity_x = 1 must be 0 with [domain] symmetry"));
+}
+
+TEST_CASE("hybrid quadrant: refused until the deposit mirrors at reflecting walls",
+          "[domain][hybrid]") {
+  // Measured on scenes/seed-blast.toml (5 coarse steps): the quadrant's grid differed from the
+  // full domain's by 4.4e-3 in density (peak 2.3), while the full run is mirror-symmetric to
+  // 1.8e-10. hybrid/grid_transfer's deposit clamps the bilinear share of a particle next to a
+  // wall into the wall cell, with the particle's own normal velocity; the full domain's mirror
+  // particle brings the opposite one. Until it mirrors, the parser says no.
+  std::ifstream file(std::string(BLAST_SOURCE_DIR) + "/scenes/seed-blast.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  try {
+    (void)parse_scene(text.str(), "seed-blast.toml", {"domain.symmetry=\"quadrant\""});
+    FAIL("no error");
+  } catch (const SceneError& e) {
+    CHECK_THAT(std::string(e.what()),
+               Catch::Contains("--set domain.symmetry=\"quadrant\": [domain] symmetry = "
+                               "\"quadrant\" is not available for method \"hybrid\""));
+  }
 }

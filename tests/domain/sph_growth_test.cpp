@@ -56,8 +56,9 @@ TEST_CASE("SPH growing domain: rows added as the shock nears the edge, the blast
   const Domain first = growing.current_box();
   CHECK(first.x_min == 0.0);
   // The quadrant of the first square would end at 0.125; the charge (r = 0.02) and its margin
-  // of 10 spacings need the next size, 0.375.
-  CHECK(first.x_max == 0.1875);
+  // of 10 spacings need 0.1875, and the mirror walls' ghosts of the charge's particles (large
+  // h: heavy particles among light ones) twice their reach: 0.3125 (the size 0.625).
+  CHECK(first.x_max == 0.3125);
   CHECK(first.boundary[static_cast<int>(Side::x_low)] == BoundaryKind::reflect);
   REQUIRE(run_simulation(growing_scene, growing, {}).outcome.completed);
   REQUIRE(run_simulation(fixed_scene, fixed, {}).outcome.completed);
