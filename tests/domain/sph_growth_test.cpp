@@ -78,7 +78,7 @@ TEST_CASE("SPH growing domain: rows added as the shock nears the edge, the blast
   // neighbour sums run over other particle orders, and at the window's edge the frozen rows
   // hold the exact ambient state while the moving particles next to them have the lattice's
   // summation density, a small pressure step that the whole quadrant only has at its far edge.
-  // Measured: radii 0.168207 and 0.168204, peak densities 1.93242 and 1.92971 (0.14 %; the
+  // Measured: radii 0.168213 and 0.168204, peak densities 1.93154 and 1.92971 (0.09 %; the
   // peak is one particle's density, the noisiest number of the blast).
   const double radius_a = shock_radius(sph::radial_density_profile(a, {0.0, 0.0}, 1.0 / 64), 1.0);
   const double radius_b = shock_radius(sph::radial_density_profile(b, {0.0, 0.0}, 1.0 / 64), 1.0);
