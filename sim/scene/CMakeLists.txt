@@ -8,6 +8,7 @@ target_sources(blast_sim PRIVATE
   section_io.cpp
   scene_overrides.cpp
   scene_parser.cpp
+  quadrant_rules.cpp
   scene_resolved.cpp
   scene_help.cpp
   render_params.cpp
