@@ -56,8 +56,9 @@ TEST_CASE("SPH growing domain: rows added as the shock nears the edge, the blast
   const Domain first = growing.current_box();
   CHECK(first.x_min == 0.0);
   // The quadrant of the first square would end at 0.125; the charge (r = 0.02) and its margin
-  // of 10 spacings need the next size, 0.375.
-  CHECK(first.x_max == 0.1875);
+  // of 10 spacings need 0.1875, and the mirror walls' ghosts of the charge's particles (large
+  // h: heavy particles among light ones) twice their reach: 0.3125 (the size 0.625).
+  CHECK(first.x_max == 0.3125);
   CHECK(first.boundary[static_cast<int>(Side::x_low)] == BoundaryKind::reflect);
   REQUIRE(run_simulation(growing_scene, growing, {}).outcome.completed);
   REQUIRE(run_simulation(fixed_scene, fixed, {}).outcome.completed);
@@ -77,7 +78,7 @@ TEST_CASE("SPH growing domain: rows added as the shock nears the edge, the blast
   // neighbour sums run over other particle orders, and at the window's edge the frozen rows
   // hold the exact ambient state while the moving particles next to them have the lattice's
   // summation density, a small pressure step that the whole quadrant only has at its far edge.
-  // Measured: radii 0.168207 and 0.168204, peak densities 1.93242 and 1.92971 (0.14 %; the
+  // Measured: radii 0.168213 and 0.168204, peak densities 1.93154 and 1.92971 (0.09 %; the
   // peak is one particle's density, the noisiest number of the blast).
   const double radius_a = shock_radius(sph::radial_density_profile(a, {0.0, 0.0}, 1.0 / 64), 1.0);
   const double radius_b = shock_radius(sph::radial_density_profile(b, {0.0, 0.0}, 1.0 / 64), 1.0);
