@@ -52,11 +52,11 @@ std::string read_text(const fs::path& path) {
 
 TEST_CASE("SIGINT stops blast run with complete states and --resume finishes it", "[io]") {
   const fs::path dir = fresh_directory("sigint");
-  // The io-blast scene, finer (100 x 100) and with a state at every 1/100 of the run: long enough (a few
+  // The io-blast scene, finer (100 x 100) and with a state at every 1/30 of the run: long enough (a few
   // hundred steps) that the signal arrives mid-run, with outputs before and after it.
   std::string text = blast_scene_text();
   text.replace(text.find("cell_size = 0.025"), 17, "cell_size = 0.01");
-  text.replace(text.find("times = [0.01, 0.02, 0.03, 0.045]"), 33, "interval = 0.0006");
+  text.replace(text.find("times = [0.01, 0.02, 0.03, 0.045]"), 33, "interval = 0.002");
   std::ofstream(dir / "io-blast.toml") << text;
   const std::string scene = (dir / "io-blast.toml").string();
 
