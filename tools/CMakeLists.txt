@@ -1,6 +1,6 @@
 # The `blast` command: a thin front over the libraries, one subcommand per file.
 add_executable(blast blast.cpp run_command.cpp inspect_command.cpp resume.cpp replay_command.cpp
-               animate_command.cpp render_observer_factory.cpp study_command.cpp
+               animate_command.cpp render_observer_factory.cpp simulation_factory.cpp study_command.cpp
                study/resource_meter.cpp study/study_runner.cpp study/study_report.cpp
                study/study_plot.cpp)
 target_include_directories(blast PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

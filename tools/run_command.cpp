@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "simulation_factory.hpp"
 #include "render_observer_factory.hpp"
-#include "hybrid/hybrid_simulation.hpp"
 #include "io/probe_writer.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_log.hpp"
@@ -18,7 +18,6 @@
 #include "run/run_loop.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_parser.hpp"
-#include "sph/sph_simulation.hpp"
 
 namespace blast::tools {
 namespace {
@@ -31,18 +30,6 @@ struct RunOptions {
   bool quiet = false;
   std::string resume_dir;  ///< --resume RUN_DIR: continue from its newest state
 };
-
-std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
-  switch (scene.method) {
-    case Method::fvm:
-      return std::make_unique<FvmSimulation>(scene);
-    case Method::sph:
-      return std::make_unique<SphSimulation>(scene);
-    case Method::hybrid:
-      return std::make_unique<HybridSimulation>(scene);
-  }
-  throw std::logic_error("unknown method");
-}
 
 std::string describe_outputs(const Scene& scene, const std::filesystem::path& dir,
                              const TimeControl& time_control) {

@@ -1,5 +1,6 @@
 // See study_runner.hpp.
 #include "study/study_runner.hpp"
+#include "simulation_factory.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -13,26 +14,11 @@
 
 #include <omp.h>
 
-#include "hybrid/hybrid_simulation.hpp"
-#include "run/fvm_simulation.hpp"
 #include "run/run_loop.hpp"
 #include "scene/scene_error.hpp"
-#include "sph/sph_simulation.hpp"
 
 namespace blast::tools {
 namespace {
-
-std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
-  switch (scene.method) {
-    case Method::fvm:
-      return std::make_unique<FvmSimulation>(scene);
-    case Method::sph:
-      return std::make_unique<SphSimulation>(scene);
-    case Method::hybrid:
-      return std::make_unique<HybridSimulation>(scene);
-  }
-  throw std::logic_error("unknown method");
-}
 
 /// Counts the particles after every step (the hybrid's number changes as the shock moves).
 class ParticleCounter final : public Observer {
