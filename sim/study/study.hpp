@@ -58,6 +58,9 @@ struct Study {
   /// same every time), which takes out some of the noise of a shared machine.
   int repeats = 1;
   std::optional<double> point_wall_limit;  ///< s: a point still running after this is stopped
+  /// The cost the plot and the Pareto front use: wall time (what a user waits), or CPU time
+  /// (steadier on a loaded, shared machine, where a point may get a fraction of a core).
+  bool plot_cpu_time = false;
   std::string output_directory = "runs/studies";
   /// Shock tubes: the strip across the tube is this many cells (or particles) wide at every
   /// resolution, so that the cost grows as in 1D; unset: the base scene's extent.

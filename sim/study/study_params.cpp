@@ -57,6 +57,10 @@ const SectionSpec& study_section() {
                         "shock tubes: the strip across the tube is this many cells (particles) "
                         "wide at every resolution, so that the cost grows as in 1D; the FVM "
                         "needs >= 4", at_least(1)),
+          string_param("cost", "\"wall\"",
+                       "the cost of the plot and the Pareto front: wall time, or CPU time "
+                       "(steadier on a loaded machine)",
+                       {"wall", "cpu"}),
           string_param("output", "\"runs/studies\"", "the study goes to <output>/<name>/"),
       },
       {}};

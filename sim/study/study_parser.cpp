@@ -140,6 +140,7 @@ void read_study_section(const toml::table& root, const std::string& source, Stud
   study.repeats = in.small_integer("repeats");
   study.point_wall_limit = in.optional_real("point_wall_limit");
   study.output_directory = in.string("output");
+  study.plot_cpu_time = in.string("cost") == "cpu";
   if (in.given("tube_rows")) study.tube_rows = in.small_integer("tube_rows");
 }
 

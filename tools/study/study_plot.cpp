@@ -41,13 +41,14 @@ void write_study_plot(const std::filesystem::path& path, const Study& study,
   request.log_x = request.log_y = true;
   request.legend = render::LegendCorner::bottom_left;
   request.title = "study " + study.name + ": " + std::string(study_error_name(study.error)) +
-                  " against wall time";
-  request.x_label = "wall time of set-up + run [s]";
+                  " against " + (study.plot_cpu_time ? "CPU" : "wall") + " time";
+  request.x_label = std::string(study.plot_cpu_time ? "CPU" : "wall") +
+                    " time of set-up + run [s]";
   request.y_label = std::string(study_error_name(study.error));
 
   std::vector<double> cost, error;
   for (const auto& r : results.points) {
-    cost.push_back(r.cost.wall_seconds);
+    cost.push_back(r.plotted_cost(study));
     error.push_back(r.error(study.error));
   }
   double low = INFINITY, high = 0.0;

@@ -171,15 +171,16 @@ std::string study_markdown(const Study& study, const StudyResults& results,
 
   std::vector<double> cost, error;
   for (const auto& r : results.points) {
-    cost.push_back(r.cost.wall_seconds);
+    cost.push_back(r.plotted_cost(study));
     error.push_back(r.error(study.error));
   }
-  out << "\n## Pareto front (error against wall time)\n\nThe points that no other point beats "
-         "in both wall time and `"
+  const std::string cost_name = study.plot_cpu_time ? "CPU time" : "wall time";
+  out << "\n## Pareto front (error against " << cost_name
+      << ")\n\nThe points that no other point beats in both " << cost_name << " and `"
       << study_error_name(study.error) << "`, cheapest first:\n\n";
   for (std::size_t k : pareto_front(cost, error)) {
     const auto& r = results.points[k];
-    out << "- " << r.point.label << ": " << number(r.cost.wall_seconds, "%.3g") << " s, "
+    out << "- " << r.point.label << ": " << number(cost[k], "%.3g") << " s, "
         << number(error[k], "%.3g") << "\n";
   }
 
@@ -208,7 +209,7 @@ std::string study_markdown(const Study& study, const StudyResults& results,
     for (const auto* r : failed) out << "- " << r->point.label << ": " << r->status << "\n";
     if (results.interrupted) out << "- the study was interrupted: later points did not run\n";
   }
-  out << "\n![error against wall time](" << plot_file << ")\n";
+  out << "\n![error against " << cost_name << "](" << plot_file << ")\n";
   return out.str();
 }
 

@@ -24,6 +24,10 @@ struct PointResult {
   double time = 0.0;       ///< time reached
   PointErrors errors;
   [[nodiscard]] bool ok() const { return status == "ok"; }
+  /// The cost the study plots (wall or CPU seconds).
+  [[nodiscard]] double plotted_cost(const Study& study) const {
+    return study.plot_cpu_time ? cost.cpu_seconds : cost.wall_seconds;
+  }
   /// The study's error of this point (NaN when not measured).
   [[nodiscard]] double error(StudyError which) const;
 };
