@@ -61,17 +61,26 @@ Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p,
     for (int corner = 0; corner < 4; ++corner) {
       const double w = s.weight[static_cast<std::size_t>(corner)];
       if (w == 0.0) continue;
-      const int i = interior_index(s.i + (corner & 1), g.nx, wrap.periodic_x);
-      const int j = interior_index(s.j + (corner >> 1), g.ny, wrap.periodic_y);
+      const int raw_i = s.i + (corner & 1), raw_j = s.j + (corner >> 1);
+      const int i = interior_index(raw_i, g.nx, wrap.periodic_x);
+      const int j = interior_index(raw_j, g.ny, wrap.periodic_y);
+      // The share that falls across a reflecting wall is the mirror particle's: its normal
+      // velocity is the opposite one.
+      const bool mirrored_x = (raw_i < 0 && wrap.reflect_x_low) ||
+                              (raw_i >= g.nx && wrap.reflect_x_high);
+      const bool mirrored_y = (raw_j < 0 && wrap.reflect_y_low) ||
+                              (raw_j >= g.ny && wrap.reflect_y_high);
+      const double vx = mirrored_x ? -p.velocity_x[n] : p.velocity_x[n];
+      const double vy = mirrored_y ? -p.velocity_y[n] : p.velocity_y[n];
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
       d.weight[c] += w;
       d.density[c] += w * p.density[n];
-      d.velocity_x[c] += w * p.velocity_x[n];
-      d.velocity_y[c] += w * p.velocity_y[n];
+      d.velocity_x[c] += w * vx;
+      d.velocity_y[c] += w * vy;
       d.pressure[c] += w * p.pressure[n];
       d.mass[c] += w * p.mass[n] * inverse_area;
-      d.momentum_x[c] += w * p.mass[n] * p.velocity_x[n] * inverse_area;
-      d.momentum_y[c] += w * p.mass[n] * p.velocity_y[n] * inverse_area;
+      d.momentum_x[c] += w * p.mass[n] * vx * inverse_area;
+      d.momentum_y[c] += w * p.mass[n] * vy * inverse_area;
       d.energy[c] += w * total_energy * inverse_area;
     }
   }

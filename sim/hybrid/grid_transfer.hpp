@@ -54,9 +54,13 @@ struct DepositingParticles {
   const double* internal_energy = nullptr;  ///< specific e
 };
 
-/// Which axes wrap around (periodic boundaries) when weights fall outside the interior.
+/// What the sides do with weights that fall outside the interior: periodic axes wrap them
+/// around; other sides fold them onto the edge cell, and reflecting ones with the normal
+/// velocity reversed (the mirror particle's share).
 struct DepositWrap {
   bool periodic_x = false, periodic_y = false;
+  bool reflect_x_low = false, reflect_x_high = false, reflect_y_low = false,
+       reflect_y_high = false;
 };
 
 /// Sums over the particles, per interior cell, of the tent weights and weighted quantities.

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <algorithm>
 
 #include "domain/symmetry.hpp"
 #include "fvm/health_check.hpp"
@@ -95,7 +97,11 @@ HybridSimulation::HybridSimulation(const Scene& scene)
       criteria_(flag_criteria(scene)),
       spacing_(scene.domain.cell_size / scene.hybrid.beta),
       deposit_wrap_{scene.domain.boundary[0] == BoundaryKind::periodic,
-                    scene.domain.boundary[2] == BoundaryKind::periodic} {
+                    scene.domain.boundary[2] == BoundaryKind::periodic,
+                    scene.domain.boundary[0] == BoundaryKind::reflect,
+                    scene.domain.boundary[1] == BoundaryKind::reflect,
+                    scene.domain.boundary[2] == BoundaryKind::reflect,
+                    scene.domain.boundary[3] == BoundaryKind::reflect} {
   set_initial_conditions(scene, fvm_.geometry(), fvm_.conserved());
   fvm_.update_primitives();
   // The SPH region of the initial state, filled with particles that carry the scene's own
@@ -479,6 +485,80 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
       {"hybrid largest mass correction (conservative deposit)", counters_.largest_mass_correction},
       {"hybrid largest energy correction (conservative deposit)",
        counters_.largest_energy_correction}};
+}
+
+// A restart: the grid, its regions and the particles as saved. Everything the next step reads
+// is in the state: the conserved cells (primitives are recomputed from them before use), the
+// regions the particles were laid for, and the particles in their saved order with their h.
+// The next id is one past the largest saved one: the newest particles are always the boundary
+// ring laid at the last step, which is in the state.
+void HybridSimulation::restore(const StateSnapshot& snapshot) {
+  if (!snapshot.grid) throw std::runtime_error("the state has no grid to restore the hybrid from");
+  const StateSnapshot::Grid& s = *snapshot.grid;
+  const GridGeometry& g = fvm_.geometry();
+  if (s.nx != g.nx || s.ny != g.ny || s.x_min != g.x_min || s.y_min != g.y_min || s.dx != g.dx ||
+      s.dy != g.dy) {
+    throw std::runtime_error("the state's grid is not the scene's coarse grid");
+  }
+  if (snapshot.gamma != fvm_.gas().gamma) {
+    throw std::runtime_error("the state's gamma " + std::to_string(snapshot.gamma) +
+                             " is not the scene's " + std::to_string(fvm_.gas().gamma));
+  }
+  const std::size_t cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
+  if (s.region.size() != cells) {
+    throw std::runtime_error("the state has no SPH regions per cell; a hybrid state needs them");
+  }
+  ConservedFields& u = fvm_.conserved();
+  const std::pair<const std::vector<double>*, CellField*> fields[] = {
+      {&s.density, &u.density},
+      {&s.momentum_x, &u.momentum_x},
+      {&s.momentum_y, &u.momentum_y},
+      {&s.energy, &u.energy}};
+  for (const auto& [from, to] : fields) {
+    if (from->size() != cells) throw std::runtime_error("the state's grid fields are incomplete");
+    for (int j = 0; j < g.ny; ++j) {
+      std::copy_n(from->data() + static_cast<std::size_t>(j) * g.nx, g.nx,
+                  to->data() + g.index(0, j));
+    }
+  }
+  fvm_.update_primitives();
+  region_ = s.region;
+  sub_cycle_problem_.clear();
+
+  next_id_ = 0;
+  if (!snapshot.particles || snapshot.particles->id.empty()) {
+    sph_.reset();
+    return;
+  }
+  const StateSnapshot::Particles& saved = *snapshot.particles;
+  const std::size_t n = saved.id.size();
+  for (const std::vector<double>* f :
+       {&saved.position_x, &saved.position_y, &saved.velocity_x, &saved.velocity_y,
+        &saved.density, &saved.pressure, &saved.internal_energy, &saved.mass,
+        &saved.smoothing_length}) {
+    if (f->size() != n) throw std::runtime_error("the state's particle arrays are incomplete");
+  }
+  if (saved.region.size() != n) {
+    throw std::runtime_error("the state's particle arrays are incomplete");
+  }
+  sph::ParticleArrays p;
+  p.resize(n);
+  p.id = saved.id;
+  p.x = saved.position_x, p.y = saved.position_y;
+  p.vx = saved.velocity_x, p.vy = saved.velocity_y;
+  p.density = saved.density, p.pressure = saved.pressure;
+  p.energy = saved.internal_energy;
+  p.mass = saved.mass;
+  p.h = saved.smoothing_length;
+  p.region = saved.region;
+  next_id_ = *std::max_element(p.id.begin(), p.id.end()) + 1;
+  if (!sph_) {
+    sph_ = std::make_unique<sph::GsphSolver>(p, sph_box(scene_), IdealGas{scene_.gamma},
+                                             scene_.sph);
+    sph_->set_frozen_drift(true);
+  }
+  sph_->restore(std::move(p));
+  counters_.peak_particles = std::max(counters_.peak_particles, particle_count());
 }
 
 }  // namespace blast

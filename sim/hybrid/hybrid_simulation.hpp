@@ -58,6 +58,8 @@ class HybridSimulation final : public Simulation {
   [[nodiscard]] std::optional<ParticleView> particles() const override;
   [[nodiscard]] std::vector<PlanItem> plan() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+  /// A restart from a saved state (grid, cell regions, particles); the counters start afresh.
+  void restore(const StateSnapshot& snapshot) override;
 
   [[nodiscard]] const CtuSolver& fvm() const { return fvm_; }
   [[nodiscard]] const std::vector<std::int8_t>& cell_regions() const { return region_; }

@@ -5,6 +5,7 @@
 #include "io/state_directory.hpp"
 #include "io/state_reader.hpp"
 #include "io_test_util.hpp"
+#include "hybrid/hybrid_simulation.hpp"
 #include "sph/sph_simulation.hpp"
 
 using namespace blast;
@@ -145,17 +146,56 @@ enabled = true
 )";
 }
 
-/// Runs the SPH scene uninterrupted, then stopped (at its second output, or after step 5) and
-/// resumed, and requires the two series of states to be bit-identical.
+/// A small hybrid blast: particles appear, are removed and the ring is laid anew every step.
+std::string hybrid_blast_text() {
+  return R"([scene]
+name = "io-hybrid-blast"
+method = "hybrid"
+
+[domain]
+x = [-1.0, 1.0]
+y = [-1.0, 1.0]
+cell_size = 0.1
+boundary = "outflow"
+
+[ambient]
+density = 1.0
+pressure = 0.01
+
+[[region]]
+shape = "circle"
+center = [0.0, 0.0]
+radius = 0.15
+density = 1.0
+pressure = 10.0
+
+[time]
+end = 0.06
+
+[output]
+times = [0.015, 0.03, 0.045]
+progress = false
+
+[probes]
+enabled = false
+
+[states]
+enabled = true
+)";
+}
+
+/// Runs the SPH (or hybrid) scene uninterrupted, then stopped (at its second output, or after
+/// step 5) and resumed, and requires the two series of states to be bit-identical.
+template <class Method = SphSimulation>
 void check_sph_resume(const std::string& text, const std::string& name, bool at_output) {
   const Scene scene = parse_scene(text, name + ".toml");
   const fs::path whole = fresh_directory(name + "-whole"), parts = fresh_directory(name + "-parts");
-  SphSimulation uninterrupted(scene);
+  Method uninterrupted(scene);
   const RunSummary reference = run_with_states(scene, uninterrupted, whole);
   REQUIRE(reference.outcome.completed);
   REQUIRE(reference.steps > 8);  // several steps on each side of the interruption
 
-  SphSimulation first(scene);
+  Method first(scene);
   std::vector<std::unique_ptr<Observer>> stop;
   if (at_output) {
     stop.push_back(std::make_unique<StopAtOutput>(2));
@@ -166,7 +206,7 @@ void check_sph_resume(const std::string& text, const std::string& name, bool at_
   REQUIRE(stopped.outcome.interrupted);
   REQUIRE(stopped.steps < reference.steps);
 
-  const RunSummary resumed = resume<SphSimulation>(scene, parts);
+  const RunSummary resumed = resume<Method>(scene, parts);
   REQUIRE(resumed.outcome.completed);
   CHECK(resumed.steps == reference.steps);
   require_same_states(whole, parts);
@@ -181,6 +221,15 @@ TEST_CASE("an SPH run stopped and resumed ends bit-identical", "[io][sph]") {
   }
   SECTION("box with reflecting walls, stopped between outputs") {
     check_sph_resume(sph_box_text(), "io-sph-box", false);
+  }
+}
+
+TEST_CASE("a hybrid run stopped and resumed ends bit-identical", "[io][hybrid]") {
+  SECTION("stopped at an output") {
+    check_sph_resume<HybridSimulation>(hybrid_blast_text(), "io-hybrid", true);
+  }
+  SECTION("stopped between outputs") {
+    check_sph_resume<HybridSimulation>(hybrid_blast_text(), "io-hybrid-step", false);
   }
 }
 
