@@ -21,12 +21,9 @@ bool is_active(const ParticleArrays& p, std::size_t i) {
 template <class Kernel>
 void update_smoothing_lengths(ParticleArrays& p, std::size_t real, const CellList& cells,
                               double kernel_factor) {
-  const std::vector<std::uint32_t>& order = cells.order();
-  std::vector<double> sorted_mass(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) sorted_mass[k] = p.mass[order[k]];
+  // The pilot sum counts particles, not mass (see density.hpp): no masses to gather.
   const double* sx = cells.sorted_x().data();
   const double* sy = cells.sorted_y().data();
-  const double* sm = sorted_mass.data();
   const long count = static_cast<long>(real);
 #pragma omp parallel for schedule(static, 256) if (count >= kParallelPairLoops)
   for (long ii = 0; ii < count; ++ii) {
@@ -41,11 +38,12 @@ void update_smoothing_lengths(ParticleArrays& p, std::size_t real, const CellLis
 #pragma omp simd reduction(+ : sum)
                            for (std::uint32_t k = begin; k < end; ++k) {
                              const double dx = sx[k] - xi, dy = sy[k] - yi;
-                             sum += sm[k] * Kernel::weight(dx * dx + dy * dy, inv_h);
+                             sum += Kernel::weight(dx * dx + dy * dy, inv_h);
                            }
                            pilot += sum;
                          });
-    p.h[i] = kernel_factor * std::sqrt(p.mass[i] / pilot);
+    // h = eta (m_i / rho~_i)^(1/2) with rho~_i = m_i n~_i.
+    p.h[i] = kernel_factor * std::sqrt(1.0 / pilot);
   }
 }
 

@@ -12,8 +12,8 @@
 //   4. walls: periodic wrap, reflection at reflecting walls, removal of active particles that
 //      left through an outflow side;
 //   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
-//   6. ghosts; pilot density with 2h and h = eta (m / rho~)^(1/2); neighbour lists; summation
-//      density; EOS (density.hpp).
+//   6. ghosts; pilot number density n~ with 2h and h = eta n~^(-1/2) (the pilot density
+//      rho~ = m n~); neighbour lists; summation density; EOS (density.hpp).
 // Frozen boundary particles hold position, velocity, density, pressure, energy and h.
 #pragma once
 

@@ -1,1 +1,2 @@
 blast_add_test(test_stability_fvm stability fvm_shock_tubes_test.cpp fvm_2d_test.cpp)
+blast_add_test(test_stability_sph stability sph_charge_test.cpp)
