@@ -12,10 +12,11 @@
 //   4. walls: periodic wrap, reflection at reflecting walls, removal of active particles that
 //      left through an outflow side;
 //   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
-//   6. ghosts; pilot density with 2h and h = eta (m / rho~)^(1/2); ghosts again, as wide as the
-//      new h needs; neighbour lists; summation density; EOS (density.hpp). Everything from the
-//      second ghost layer on depends only on the real particles' state and h, which is what a
-//      state file holds: restore() redoes that part and a restarted run continues bit for bit.
+//   6. ghosts; pilot number density n~ with 2h and h = eta n~^(-1/2) (the pilot density
+//      rho~ = m n~); ghosts again, as wide as the new h needs; neighbour lists; summation
+//      density; EOS (density.hpp). Everything from the second ghost layer on depends only on the
+//      real particles' state and h, which is what a state file holds: restore() redoes that
+//      part and a restarted run continues bit for bit.
 // Frozen boundary particles hold position, velocity, density, pressure, energy and h; with
 // set_frozen_drift(true) (the hybrid's boundary layer) they move with their frozen velocity.
 #pragma once
