@@ -19,7 +19,10 @@ function(blast_add_test name label)
   target_compile_definitions(${name} PRIVATE BLAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ctest -j runs tests side by side: OpenMP threads must sleep, not spin, while they wait, or
   # two tests with two threads each on two cores slow each other down many times over.
-  catch_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+  # --warn NoTests: a CTest entry whose filter matches no test case (a name CTest split at a
+  # semicolon) fails instead of passing without running anything.
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests
+                       PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
 foreach(room riemann scene fvm run timestep domain reference sph hybrid io render stability tools)

@@ -222,7 +222,7 @@ std::pair<double, double> density_difference(const Scene& growing) {
 
 }  // namespace
 
-TEST_CASE("the default threshold and margin are exact too; a coarse one is close, not exact",
+TEST_CASE("the default threshold and margin are exact too, a coarse one is close, not exact",
           "[domain][fvm]") {
   // Defaults (1e-6, 10 cells): the front of a shock is steep, so the window grows before any
   // change, however small, reaches its edge.

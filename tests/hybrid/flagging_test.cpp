@@ -70,7 +70,7 @@ TEST_CASE("regions: active ring around the flags, boundary ring around that", "[
   }
 }
 
-TEST_CASE("a density step is flagged only next to it; normalised flags ignore units", "[hybrid]") {
+TEST_CASE("a density step is flagged only next to it, normalised flags ignore units", "[hybrid]") {
   GridGeometry g;
   g.nx = 20;
   g.ny = 6;

@@ -83,7 +83,7 @@ TEST_CASE("hybrid conservative deposit conserves to round-off in a closed box",
   }
 }
 
-TEST_CASE("hybrid invariants after every step; particle count follows the perimeter",
+TEST_CASE("hybrid invariants after every step, and the particle count follows the perimeter",
           "[hybrid][regions]") {
   // The paper's own code's blast (scenes/seed-blast.toml: its absolute thresholds and widths).
   const Scene s = load_scene(std::string(BLAST_SOURCE_DIR) + "/scenes/seed-blast.toml");

@@ -114,7 +114,7 @@ TEST_CASE("a newer format_version is refused with both versions named", "[io]") 
   CHECK_THROWS_AS(read_state_header(path), StateFileError);
 }
 
-TEST_CASE("corrupted data fails its checksum; corrupted metadata fails to open", "[io]") {
+TEST_CASE("corrupted data fails its checksum, corrupted metadata fails to open", "[io]") {
   const fs::path dir = fresh_directory("corrupted");
   const fs::path path = write_valid_state(dir);
   std::string bytes = read_bytes(path);

@@ -39,15 +39,27 @@ TEST_CASE("[states] values out of range are errors naming the key", "[io]") {
                     Catch::Contains("unknown key 'compresion' (did you mean 'compression'?)"));
 }
 
-TEST_CASE("every_outputs thins the states; the first and last are always written", "[io]") {
-  const fs::path dir = fresh_directory("every-outputs");
-  const Scene scene = blast_scene("every_outputs = 2\n");
-  FvmSimulation simulation(scene);
-  REQUIRE(run_with_states(scene, simulation, dir).outcome.completed);
-  std::vector<double> times;
-  for (const auto& f : list_state_files(dir)) times.push_back(read_state_header(f.path).time);
-  // Outputs 0.01, 0.02, 0.03, 0.045, 0.06: the 2nd, the 4th and the end, plus the start.
-  CHECK(times == std::vector<double>{0.0, 0.02, 0.045, 0.06});
+TEST_CASE("every_outputs thins the interval outputs, listed times, first and last always written",
+          "[io]") {
+  const auto states_at = [](const std::string& name, const std::string& outputs) {
+    const fs::path dir = fresh_directory(name);
+    std::string text = blast_scene_text("every_outputs = 2\n");
+    const std::string listed = "times = [0.01, 0.02, 0.03, 0.045]";
+    text.replace(text.find(listed), listed.size(), outputs);
+    const Scene scene = parse_scene(text, name + ".toml");
+    FvmSimulation simulation(scene);
+    REQUIRE(run_with_states(scene, simulation, dir).outcome.completed);
+    std::vector<double> times;
+    for (const auto& f : list_state_files(dir)) times.push_back(read_state_header(f.path).time);
+    return times;
+  };
+  // Interval outputs 0.0125, 0.025, 0.0375, 0.05 and the end 0.06: the 2nd, the 4th and the
+  // end, plus the start.
+  CHECK(states_at("every-outputs", "interval = 0.0125") ==
+        std::vector<double>{0.0, 0.025, 0.05, 0.06});
+  // Listed times (the paper's lineout times) are wanted whatever the thinning.
+  CHECK(states_at("every-outputs-listed", "times = [0.01, 0.02, 0.03, 0.045]") ==
+        std::vector<double>{0.0, 0.01, 0.02, 0.03, 0.045, 0.06});
 }
 
 TEST_CASE("wall_interval adds restart states between the outputs", "[io]") {

@@ -39,7 +39,7 @@ TEST_CASE("frames are found per field and ordered by step", "[render]") {
   CHECK(list.ends_with("duration 0.250000\nfile 'density_1000000.png'\n"));
 }
 
-TEST_CASE("ffmpeg gets an argument vector; a missing one is explained", "[render]") {
+TEST_CASE("ffmpeg gets an argument vector, a missing one is explained", "[render]") {
   const auto run = run_with_frames();
   AnimateOptions options{run, "density", 12.0, {}, "blast-test-no-such-ffmpeg"};
   const auto arguments = ffmpeg_arguments(options, run / "frames/density.ffconcat", run / "x.mp4");

@@ -30,7 +30,7 @@ TEST_CASE("colour tables start and end on the published colours", "[render]") {
   CHECK(std::abs(middle.b - 221) <= 3);
 }
 
-TEST_CASE("sequential maps rise in lightness; cool-warm peaks in the middle", "[render]") {
+TEST_CASE("sequential maps rise in lightness, cool-warm peaks in the middle", "[render]") {
   for (ColormapName name :
        {ColormapName::viridis, ColormapName::inferno, ColormapName::magma, ColormapName::grey}) {
     INFO(colormap_name(name));
@@ -53,7 +53,7 @@ TEST_CASE("sequential maps rise in lightness; cool-warm peaks in the middle", "[
   CHECK(std::abs(where - 127) <= 3);
 }
 
-TEST_CASE("reversed maps run backwards; t maps to the nearest entry", "[render]") {
+TEST_CASE("reversed maps run backwards, t maps to the nearest entry", "[render]") {
   const Colormap forward(ColormapName::magma), backward(ColormapName::magma, true);
   for (int k = 0; k < Colormap::k_size; ++k) {
     CHECK(forward.table()[k] == backward.table()[Colormap::k_size - 1 - k]);
