@@ -508,19 +508,7 @@ void HybridSimulation::restore(const StateSnapshot& snapshot) {
   if (s.region.size() != cells) {
     throw std::runtime_error("the state has no SPH regions per cell; a hybrid state needs them");
   }
-  ConservedFields& u = fvm_.conserved();
-  const std::pair<const std::vector<double>*, CellField*> fields[] = {
-      {&s.density, &u.density},
-      {&s.momentum_x, &u.momentum_x},
-      {&s.momentum_y, &u.momentum_y},
-      {&s.energy, &u.energy}};
-  for (const auto& [from, to] : fields) {
-    if (from->size() != cells) throw std::runtime_error("the state's grid fields are incomplete");
-    for (int j = 0; j < g.ny; ++j) {
-      std::copy_n(from->data() + static_cast<std::size_t>(j) * g.nx, g.nx,
-                  to->data() + g.index(0, j));
-    }
-  }
+  copy_saved_grid(s, g, fvm_.conserved());
   fvm_.update_primitives();
   region_ = s.region;
   sub_cycle_problem_.clear();
@@ -530,27 +518,7 @@ void HybridSimulation::restore(const StateSnapshot& snapshot) {
     sph_.reset();
     return;
   }
-  const StateSnapshot::Particles& saved = *snapshot.particles;
-  const std::size_t n = saved.id.size();
-  for (const std::vector<double>* f :
-       {&saved.position_x, &saved.position_y, &saved.velocity_x, &saved.velocity_y,
-        &saved.density, &saved.pressure, &saved.internal_energy, &saved.mass,
-        &saved.smoothing_length}) {
-    if (f->size() != n) throw std::runtime_error("the state's particle arrays are incomplete");
-  }
-  if (saved.region.size() != n) {
-    throw std::runtime_error("the state's particle arrays are incomplete");
-  }
-  sph::ParticleArrays p;
-  p.resize(n);
-  p.id = saved.id;
-  p.x = saved.position_x, p.y = saved.position_y;
-  p.vx = saved.velocity_x, p.vy = saved.velocity_y;
-  p.density = saved.density, p.pressure = saved.pressure;
-  p.energy = saved.internal_energy;
-  p.mass = saved.mass;
-  p.h = saved.smoothing_length;
-  p.region = saved.region;
+  sph::ParticleArrays p = sph::particles_from_snapshot(*snapshot.particles);
   next_id_ = *std::max_element(p.id.begin(), p.id.end()) + 1;
   if (!sph_) {
     sph_ = std::make_unique<sph::GsphSolver>(p, sph_box(scene_), IdealGas{scene_.gamma},

@@ -216,13 +216,18 @@ void FvmSimulation::restore(const StateSnapshot& snapshot) {
     throw std::runtime_error("the state's gamma " + std::to_string(snapshot.gamma) +
                              " is not the scene's " + std::to_string(solver_->gas().gamma));
   }
+  copy_saved_grid(s, g, solver_->conserved());
+  solver_->update_primitives();
+}
+
+void copy_saved_grid(const StateSnapshot::Grid& saved, const GridGeometry& g,
+                     ConservedFields& u) {
   const std::size_t cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny);
-  ConservedFields& u = solver_->conserved();
   const std::pair<const std::vector<double>*, CellField*> fields[] = {
-      {&s.density, &u.density},
-      {&s.momentum_x, &u.momentum_x},
-      {&s.momentum_y, &u.momentum_y},
-      {&s.energy, &u.energy}};
+      {&saved.density, &u.density},
+      {&saved.momentum_x, &u.momentum_x},
+      {&saved.momentum_y, &u.momentum_y},
+      {&saved.energy, &u.energy}};
   for (const auto& [from, to] : fields) {
     if (from->size() != cells) throw std::runtime_error("the state's grid fields are incomplete");
     for (int j = 0; j < g.ny; ++j) {
@@ -230,7 +235,6 @@ void FvmSimulation::restore(const StateSnapshot& snapshot) {
                   to->data() + g.index(0, j));
     }
   }
-  solver_->update_primitives();
 }
 
 }  // namespace blast

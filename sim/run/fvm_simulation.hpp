@@ -60,4 +60,9 @@ class FvmSimulation final : public Simulation {
 /// Grid totals of the interior cells, times the cell area.
 [[nodiscard]] Totals grid_totals(const GridGeometry& geometry, const ConservedFields& fields);
 
+/// A saved grid's conserved fields (ghost-free, row-major) into the interior cells of `fields`
+/// (a restart); throws when a field is incomplete. The caller checks the geometry.
+void copy_saved_grid(const StateSnapshot::Grid& saved, const GridGeometry& geometry,
+                     ConservedFields& fields);
+
 }  // namespace blast

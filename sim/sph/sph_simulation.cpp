@@ -266,7 +266,13 @@ void SphSimulation::restore(const StateSnapshot& snapshot) {
     throw std::runtime_error("the state's gamma " + std::to_string(snapshot.gamma) +
                              " is not the scene's " + std::to_string(solver_->gas().gamma));
   }
-  const StateSnapshot::Particles& s = *snapshot.particles;
+  sph::ParticleArrays p = sph::particles_from_snapshot(*snapshot.particles);
+  solver_->restore(std::move(p));
+}
+
+namespace sph {
+
+ParticleArrays particles_from_snapshot(const StateSnapshot::Particles& s) {
   const std::size_t n = s.id.size();
   const std::vector<double>* fields[] = {
       &s.position_x, &s.position_y,      &s.velocity_x, &s.velocity_y,      &s.density,
@@ -275,7 +281,7 @@ void SphSimulation::restore(const StateSnapshot& snapshot) {
     if (f->size() != n) throw std::runtime_error("the state's particle arrays are incomplete");
   }
   if (s.region.size() != n) throw std::runtime_error("the state's particle arrays are incomplete");
-  sph::ParticleArrays p;
+  ParticleArrays p;
   p.resize(n);
   p.id = s.id;
   p.x = s.position_x, p.y = s.position_y;
@@ -285,7 +291,8 @@ void SphSimulation::restore(const StateSnapshot& snapshot) {
   p.mass = s.mass;
   p.h = s.smoothing_length;
   p.region = s.region;
-  solver_->restore(std::move(p));
+  return p;
 }
 
+}  // namespace sph
 }  // namespace blast

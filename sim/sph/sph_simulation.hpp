@@ -68,4 +68,10 @@ class SphSimulation final : public Simulation {
 /// The SPH solver's box: the scene's domain and boundary kinds.
 [[nodiscard]] sph::Box sph_box(const Scene& scene);
 
+namespace sph {
+/// The saved particles as particle arrays (ids, positions, velocities, masses, energies,
+/// regions, h, density and pressure), in the saved order; throws when an array is incomplete.
+[[nodiscard]] ParticleArrays particles_from_snapshot(const StateSnapshot::Particles& saved);
+}  // namespace sph
+
 }  // namespace blast
