@@ -440,21 +440,7 @@ std::optional<GridView> HybridSimulation::grid() const {
 
 std::optional<ParticleView> HybridSimulation::particles() const {
   if (!sph_) return ParticleView{};
-  const sph::ParticleArrays& p = sph_->particles();
-  ParticleView v;
-  v.count = sph_->real_count();
-  v.id = p.id.data();
-  v.position_x = p.x.data();
-  v.position_y = p.y.data();
-  v.velocity_x = p.vx.data();
-  v.velocity_y = p.vy.data();
-  v.density = p.density.data();
-  v.pressure = p.pressure.data();
-  v.internal_energy = p.energy.data();
-  v.mass = p.mass.data();
-  v.smoothing_length = p.h.data();
-  v.region = p.region.data();
-  return v;
+  return sph::particle_view(sph_->particles(), sph_->real_count());
 }
 
 std::vector<PlanItem> HybridSimulation::plan() const {

@@ -192,21 +192,7 @@ Totals SphSimulation::totals() const {
 }
 
 std::optional<ParticleView> SphSimulation::particles() const {
-  const sph::ParticleArrays& p = solver_->particles();
-  ParticleView v;
-  v.count = solver_->real_count();
-  v.id = p.id.data();
-  v.position_x = p.x.data();
-  v.position_y = p.y.data();
-  v.velocity_x = p.vx.data();
-  v.velocity_y = p.vy.data();
-  v.density = p.density.data();
-  v.pressure = p.pressure.data();
-  v.internal_energy = p.energy.data();
-  v.mass = p.mass.data();
-  v.smoothing_length = p.h.data();
-  v.region = p.region.data();
-  return v;
+  return sph::particle_view(solver_->particles(), solver_->real_count());
 }
 
 std::vector<PlanItem> SphSimulation::plan() const {
@@ -271,6 +257,23 @@ void SphSimulation::restore(const StateSnapshot& snapshot) {
 }
 
 namespace sph {
+
+ParticleView particle_view(const ParticleArrays& p, std::size_t count) {
+  ParticleView v;
+  v.count = count;
+  v.id = p.id.data();
+  v.position_x = p.x.data();
+  v.position_y = p.y.data();
+  v.velocity_x = p.vx.data();
+  v.velocity_y = p.vy.data();
+  v.density = p.density.data();
+  v.pressure = p.pressure.data();
+  v.internal_energy = p.energy.data();
+  v.mass = p.mass.data();
+  v.smoothing_length = p.h.data();
+  v.region = p.region.data();
+  return v;
+}
 
 ParticleArrays particles_from_snapshot(const StateSnapshot::Particles& s) {
   const std::size_t n = s.id.size();

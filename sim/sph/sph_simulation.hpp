@@ -69,6 +69,9 @@ class SphSimulation final : public Simulation {
 [[nodiscard]] sph::Box sph_box(const Scene& scene);
 
 namespace sph {
+/// The first `count` (real) particles of `p` as the read-only view observers get.
+[[nodiscard]] ParticleView particle_view(const ParticleArrays& p, std::size_t count);
+
 /// The saved particles as particle arrays (ids, positions, velocities, masses, energies,
 /// regions, h, density and pressure), in the saved order; throws when an array is incomplete.
 [[nodiscard]] ParticleArrays particles_from_snapshot(const StateSnapshot::Particles& saved);
