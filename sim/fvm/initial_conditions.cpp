@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "domain/symmetry.hpp"
+#include "fvm/region_area.hpp"
 
 namespace blast {
 namespace {
@@ -69,6 +71,20 @@ Coverage classify(const Region& r, const Rect& c) {
   return Coverage::cut;
 }
 
+/// The exact area of a circle's or a box's overlap with a cell; none for a half-plane.
+std::optional<double> exact_overlap(const Region& r, const Rect& c) {
+  switch (r.shape) {
+    case RegionShape::circle:
+      return circle_rectangle_area(r.center[0], r.center[1], r.radius, c.x0, c.x1, c.y0, c.y1);
+    case RegionShape::box:
+      return std::max(std::min(c.x1, r.box[1]) - std::max(c.x0, r.box[0]), 0.0) *
+             std::max(std::min(c.y1, r.box[3]) - std::max(c.y0, r.box[2]), 0.0);
+    case RegionShape::half_plane:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 Primitive ambient_state(const Scene& scene) {
   return {scene.ambient.density, scene.ambient.velocity_x, scene.ambient.velocity_y,
           scene.ambient.pressure};
@@ -115,28 +131,43 @@ Primitive state_at(const Scene& scene, double x, double y) {
 namespace {
 
 /// Fraction of a cell covered by each state: index 0 the ambient gas, r + 1 region r. A region
-/// wholly covering the cell takes it from everything below; cells cut by an edge above that are
-/// sub-sampled. Samples are counted, so the result does not depend on the order in which they
-/// are visited: a transposed or mirrored scene gives bit-identical cells.
+/// wholly covering the cell takes it from everything below. A cell cut by the edge of one circle
+/// or box above that takes the exact area of the overlap (fvm/region_area.hpp); cells cut by
+/// several edges, or by a half-plane, are sub-sampled. Samples are counted, so the result does not
+/// depend on the order in which they are visited: a transposed or mirrored scene gives
+/// bit-identical cells.
 std::vector<double> cell_fractions(const Scene& scene, const Rect& cell) {
   std::vector<double> fractions(scene.regions.size() + 1, 0.0);
   int samples = 0;
+  int cuts = 0;
+  std::size_t cut_region = 0;
   std::size_t uniform = 0;
   for (std::size_t r = 0; r < scene.regions.size(); ++r) {
     const Coverage coverage = classify(scene.regions[r], cell);
     if (coverage == Coverage::inside) {
       uniform = r + 1;
       samples = 0;
+      cuts = 0;
     } else if (coverage == Coverage::cut) {
       samples = std::max(samples, scene.regions[r].subsamples);
+      ++cuts;
+      cut_region = r;
     }
   }
   if (samples == 0) {
     fractions[uniform] = 1.0;
     return fractions;
   }
-  std::vector<int> counts(fractions.size(), 0);
   const double width = cell.x1 - cell.x0, height = cell.y1 - cell.y0;
+  if (cuts == 1) {
+    if (const auto area = exact_overlap(scene.regions[cut_region], cell)) {
+      const double fraction = std::clamp(*area / (width * height), 0.0, 1.0);
+      fractions[cut_region + 1] = fraction;
+      fractions[uniform] += 1.0 - fraction;
+      return fractions;
+    }
+  }
+  std::vector<int> counts(fractions.size(), 0);
   for (int b = 0; b < samples; ++b) {
     for (int a = 0; a < samples; ++a) {
       const double x = cell.x0 + (a + 0.5) * width / samples;

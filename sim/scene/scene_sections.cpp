@@ -109,7 +109,9 @@ SectionSpec region_section() {
            real_param("energy", k_unset, "energy/length [J/m]",
                       "total internal energy per unit length; sets p = (gamma - 1) E / (pi r^2)",
                       greater_than(0.0), circle),
-           integer_param("subsamples", "8", "-", "cut cells are averaged over subsamples^2 points",
+           integer_param("subsamples", "8", "-",
+                         "cells cut by several region edges or a half-plane are averaged over "
+                         "subsamples^2 points (one circle or box edge: its exact area)",
                          at_least(1.0))},
           "shape"};
 }

@@ -3,7 +3,9 @@
 // time-centred velocity conserves energy exactly); reflecting walls keep every particle in and
 // conserve energy to round-off as well.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <iostream>
 
 #include "sph_test_util.hpp"
@@ -31,6 +33,12 @@ Scene boxed_blast(BoundaryKind boundary, int cells, long steps) {
   return s;
 }
 
+std::vector<double> sorted_masses(const ParticleView& p) {
+  std::vector<double> masses(p.mass, p.mass + p.count);
+  std::sort(masses.begin(), masses.end());
+  return masses;
+}
+
 double relative(double before, double after, double scale) {
   return std::abs(after - before) / scale;
 }
@@ -44,6 +52,7 @@ TEST_CASE("a periodic box conserves mass, momentum and energy to round-off",
     scene.sph.riemann = riemann;
     SphSimulation simulation(scene);
     const Totals before = simulation.totals();
+    const std::vector<double> masses_before = sorted_masses(*simulation.particles());
     const RunSummary summary = testing::run_to_end(scene, simulation);
     REQUIRE(summary.outcome.failure.empty());
     REQUIRE(summary.steps == 60);
@@ -54,7 +63,10 @@ TEST_CASE("a periodic box conserves mass, momentum and energy to round-off",
               << relative(before.momentum_x, after.momentum_x, momentum_scale) << " "
               << relative(before.momentum_y, after.momentum_y, momentum_scale) << ", energy "
               << relative(before.energy, after.energy, before.energy) << "\n";
-    CHECK(after.mass == before.mass);
+    // Every particle keeps its mass to the bit; the total may differ in the last bit only
+    // because the solver reorders particles (cut charge squares have masses of every size).
+    CHECK(sorted_masses(*simulation.particles()) == masses_before);
+    CHECK(relative(before.mass, after.mass, before.mass) <= 1e-15);
     CHECK(relative(before.momentum_x, after.momentum_x, momentum_scale) <= 1e-13);
     CHECK(relative(before.momentum_y, after.momentum_y, momentum_scale) <= 1e-13);
     CHECK(relative(before.energy, after.energy, before.energy) <= 1e-13);
