@@ -16,6 +16,14 @@ std::vector<std::uint8_t> flag_cells(const GridGeometry& g, const PrimitiveField
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t k = g.index(i, j);
+      if (!criteria.flag_expanding) {
+        const double divergence = (q.velocity_x[k + 1] - q.velocity_x[k - 1]) / (2.0 * g.dx) +
+                                  (q.velocity_y[k + sy] - q.velocity_y[k - sy]) / (2.0 * g.dy);
+        if (divergence > 0.0) {
+          flags[static_cast<std::size_t>(j) * g.nx + i] = 0;
+          continue;
+        }
+      }
       bool flagged = false;
       for (int v = 0; v < 4 && !flagged; ++v) {
         const double threshold = criteria.threshold[static_cast<std::size_t>(v)];

@@ -29,6 +29,11 @@ struct FlagCriteria {
   std::array<double, 4> threshold{0.5, 0.5, 0.5, 0.5};
   std::array<double, 4> reference{1.0, 1.0, 1.0, 1.0};  ///< q_ref, normalised mode only
   double gamma = 1.4;  ///< for the local sound speed of the normalised velocity criterion
+  /// false: only cells with div v <= 0 (central differences) can be flagged. A shock compresses
+  /// (div v < 0) and a charge at rest has div v = 0; the rarefied interior of a blast expands
+  /// (div v > 0) and, though its gradients are steep on the coarse grid, is smooth — with it
+  /// flagged, the SPH region fills the whole blast instead of a band around the shock.
+  bool flag_expanding = true;
 };
 
 /// 1 for every flagged interior cell, row-major [ny][nx]. Needs primitives with ghost cells.

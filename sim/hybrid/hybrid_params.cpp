@@ -25,6 +25,10 @@ const SectionSpec& hybrid_section() {
                   "speed)"),
        real_param("pressure_threshold", "0.05", "-",
                   "flag where the pressure gradient exceeds this"),
+       boolean_param("flag_expanding", "true",
+                  "false: flag only where the flow is not expanding (div v <= 0): the shock, not "
+                  "the smooth rarefied interior behind it, whose steep but expanding gradients "
+                  "the coarse FVM carries"),
        integer_param("active_width", "2", "cells", "active SPH cells around the flagged cells",
                      at_least(0.0)),
        integer_param("boundary_width", "2", "cells",
@@ -53,6 +57,7 @@ HybridParams read_hybrid_params(SectionReader& in) {
   p.density_threshold = in.real("density_threshold");
   p.velocity_threshold = in.real("velocity_threshold");
   p.pressure_threshold = in.real("pressure_threshold");
+  p.flag_expanding = in.boolean("flag_expanding");
   p.active_width = in.small_integer("active_width");
   p.boundary_width = in.small_integer("boundary_width");
   p.gap_fill = in.small_integer("gap_fill");
@@ -68,6 +73,7 @@ void write_hybrid_params(const HybridParams& p, SectionWriter& out) {
   out.real("density_threshold", p.density_threshold);
   out.real("velocity_threshold", p.velocity_threshold);
   out.real("pressure_threshold", p.pressure_threshold);
+  out.boolean("flag_expanding", p.flag_expanding);
   out.integer("active_width", p.active_width);
   out.integer("boundary_width", p.boundary_width);
   out.integer("gap_fill", p.gap_fill);

@@ -30,6 +30,9 @@ struct HybridParams {
   double density_threshold = 0.05;
   double velocity_threshold = 0.05;
   double pressure_threshold = 0.05;
+  /// false: flag only cells where the flow is not expanding (div v <= 0), i.e. shocks and the
+  /// charge at rest, not the rarefied interior of a blast (flagging.hpp).
+  bool flag_expanding = true;
   int active_width = 2;    ///< cells of active SPH around the flagged ones
   int boundary_width = 2;  ///< cells of frozen boundary particles around the active ones
   int gap_fill = 4;        ///< gaps of up to 2 gap_fill cells between active cells are closed

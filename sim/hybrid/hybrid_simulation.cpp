@@ -40,6 +40,7 @@ hybrid::FlagCriteria flag_criteria(const Scene& scene) {
   const double sound = gas.sound_speed(scene.ambient.density, scene.ambient.pressure);
   c.reference = {scene.ambient.density, sound, sound, scene.ambient.pressure};
   c.gamma = scene.gamma;
+  c.flag_expanding = p.flag_expanding;
   return c;
 }
 

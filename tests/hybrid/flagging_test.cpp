@@ -97,3 +97,33 @@ TEST_CASE("a density step is flagged only next to it, normalised flags ignore un
   CHECK(std::count(small.begin(), small.end(), 1) == 0);
   CHECK(std::count(large.begin(), large.end(), 1) == 2 * g.ny);
 }
+
+TEST_CASE("flag_expanding = false keeps flags where the flow compresses or rests, drops them "
+          "where it expands",
+          "[hybrid]") {
+  GridGeometry g;
+  g.nx = 20;
+  g.ny = 6;
+  g.dx = g.dy = 0.1;
+  FlagCriteria criteria;
+  criteria.threshold = {0.3, 0.3, 0.3, 0.3};
+  criteria.reference = {1e-3, 1e-3, 1e-3, 1e-3};
+  criteria.flag_expanding = false;
+  // The density step with u = -/+ 0.01 x (too gentle to be flagged itself: |du/dx| dx / c =
+  // 0.001 / 0.5): converging onto the step (a shock), diverging from it (a rarefied interior).
+  for (const double slope : {-0.01, 0.0, 0.01}) {
+    PrimitiveFields q = step_field(g, 1.0);
+    for (int j = -g.ghost_cells; j < g.ny + g.ghost_cells; ++j) {
+      for (int i = -g.ghost_cells; i < g.nx + g.ghost_cells; ++i) {
+        q.velocity_x[g.index(i, j)] = slope * (i - 9.5);
+      }
+    }
+    const auto flags = flag_cells(g, q, criteria);
+    const long expected = slope > 0.0 ? 0 : 2 * g.ny;  // cells 9 and 10 of every row
+    CHECK(std::count(flags.begin(), flags.end(), 1) == expected);
+    criteria.flag_expanding = true;
+    const auto all = flag_cells(g, q, criteria);
+    CHECK(std::count(all.begin(), all.end(), 1) == 2 * g.ny);
+    criteria.flag_expanding = false;
+  }
+}
