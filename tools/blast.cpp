@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   blast::tools::add_replay_command(app, exit_code);
   blast::tools::add_animate_command(app, exit_code);
   blast::tools::add_study_command(app, exit_code);
+  blast::tools::add_compare_command(app, exit_code);
   blast::tools::add_scene_help_command(app);
   try {
     app.parse(argc, argv);

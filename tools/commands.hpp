@@ -24,6 +24,11 @@ void add_animate_command(CLI::App& app, int& exit_code);
 /// study.md, study.png); exit code 2 for a bad study file, 4 when interrupted.
 void add_study_command(CLI::App& app, int& exit_code);
 
+/// Adds `blast compare COMPARE.toml [--set k=v]... [--output DIR] [--reuse] [--keys]`: every
+/// method and the radial reference, one report folder; exit code 2 for a bad compare file, 3
+/// when a method failed, 4 when interrupted.
+void add_compare_command(CLI::App& app, int& exit_code);
+
 /// Adds `blast scene-help [--markdown]`.
 void add_scene_help_command(CLI::App& app);
 

@@ -7,15 +7,11 @@
 
 #include "commands.hpp"
 #include "simulation_factory.hpp"
-#include "render_observer_factory.hpp"
-#include "io/probe_writer.hpp"
 #include "io/run_directory.hpp"
-#include "io/run_log.hpp"
-#include "io/state_observer.hpp"
 #include "resume.hpp"
 #include "run/fvm_simulation.hpp"
-#include "run/progress.hpp"
 #include "run/run_loop.hpp"
+#include "scene_run.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_parser.hpp"
 
@@ -95,31 +91,12 @@ int run(const RunOptions& options) {
     std::optional<ResumePoint> resume;
     if (resuming) resume = resume_run(options.resume_dir, scene, *simulation, std::cerr);
 
-    std::vector<std::unique_ptr<Observer>> observers;
-    if (scene.probes.enabled) {
-      observers.push_back(std::make_unique<ProbeWriter>(dir.file("probes.csv"), scene, resuming));
-    }
-    if (scene.output.progress && !options.quiet) {
-      observers.push_back(std::make_unique<ProgressObserver>(std::cerr));
-    }
-    if (scene.states.enabled) {
-      observers.push_back(std::make_unique<StateObserver>(
-          dir.file("states"), scene,
-          resume ? std::optional<long>(resume->start.step) : std::nullopt));
-    }
-    if (auto render = make_render_observer(scene, dir.path())) {
-      observers.push_back(std::move(render));
-    }
-    std::vector<std::string> names;
-    for (const auto& o : observers) names.push_back(o->name());
-    observers.insert(observers.begin(), std::make_unique<RunLog>(dir.file("log.txt"), names));
-
     // SIGINT / SIGTERM: finish the step, write the state, close the files, exit 4.
     clear_stop_request();
     std::signal(SIGINT, [](int) { request_stop(); });
     std::signal(SIGTERM, [](int) { request_stop(); });
     const RunSummary summary =
-        run_simulation(scene, *simulation, observers, resume ? resume->start : RunStart{});
+        run_scene_in(scene, dir, *simulation, resume, !options.quiet);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (summary.outcome.interrupted) {
@@ -129,7 +106,6 @@ int run(const RunOptions& options) {
     }
     if (!summary.outcome.failure.empty()) {
       std::cerr << "error: " << scene.name << ": " << summary.outcome.failure << "\n";
-      write_file_atomically(dir.file("failure.txt"), summary.outcome.failure + "\n");
       return 3;
     }
     if (!options.quiet) {

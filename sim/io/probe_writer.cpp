@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "run/probes.hpp"
+#include "sph/particle_probes.hpp"
 
 namespace blast {
 
@@ -48,6 +49,15 @@ void ProbeWriter::write_row(const RunView& view) {
     const RadialProfile profile = radial_density_profile(*grid->geometry, *grid->conserved,
                                                          center_, grid->geometry->dx);
     shock = shock_radius(profile, view.scene.ambient.density);
+  } else if (auto particles = view.simulation.particles()) {
+    // SPH alone: its active particles, in rings of the initial particle spacing (as the grid's
+    // rings are one cell), so that the SPH rows are comparable with the FVM's.
+    const PeakDensity p = sph::peak_density(*particles, center_);
+    peak = p.density;
+    peak_radius = p.radius;
+    const double spacing = view.scene.sph.particle_spacing.value_or(view.scene.domain.cell_size);
+    shock = shock_radius(sph::radial_density_profile(*particles, center_, spacing),
+                         view.scene.ambient.density);
   }
   out_ << view.time << ',' << view.step << ',' << view.dt << ',' << to_string(view.limit) << ','
        << view.wall_seconds << ',' << totals.mass << ',' << totals.momentum_x << ','

@@ -1,5 +1,6 @@
 // probes.csv: one row per `every_steps` steps and at every output time, with the time, step, dt
-// and what limited it, wall time, conserved totals, peak density and its radius, shock radius.
+// and what limited it, wall time, conserved totals, peak density and its radius, shock radius
+// (measured on the grid; SPH alone on its active particles).
 // Rows are flushed at each output, so an interrupted run keeps every row written so far.
 #pragma once
 

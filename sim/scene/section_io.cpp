@@ -359,4 +359,29 @@ std::string SectionWriter::text() const {
   return out;
 }
 
+std::vector<std::string> read_string_list(const toml::table* table, SectionReader& in,
+                                          std::string_view key, bool required) {
+  std::vector<std::string> out;
+  const toml::node* node = table ? table->get(key) : nullptr;
+  if (!node) {
+    if (required) in.section_problem("missing required key '" + std::string(key) + "'");
+    return out;
+  }
+  const toml::array* array = node->as_array();
+  if (!array) {
+    in.problem(key, std::string(key) + " must be a list of strings, not a " +
+                        toml_type_name(*node));
+    return out;
+  }
+  for (const toml::node& element : *array) {
+    if (!element.is_string()) {
+      in.problem(key, std::string(key) + " must be a list of strings; it holds a " +
+                          toml_type_name(element));
+      return {};
+    }
+    out.push_back(element.as_string()->get());
+  }
+  return out;
+}
+
 }  // namespace blast

@@ -132,6 +132,12 @@ class SectionWriter {
   std::map<std::string, std::string, std::less<>> values_;
 };
 
+/// The list of strings under `key` of `table` (the reader's table; null if the section is
+/// absent): empty when absent, a problem logged at the key when it is not a list of strings,
+/// or at the section when `required` and absent. (ParamType::string_list keys are read so.)
+std::vector<std::string> read_string_list(const toml::table* table, SectionReader& in,
+                                          std::string_view key, bool required);
+
 /// A TOML basic string literal with escapes: "a \"b\"".
 std::string toml_quote(std::string_view text);
 /// A TOML float literal that reads back as exactly `value`: "1.0", "0.1", "1e-05".

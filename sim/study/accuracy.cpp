@@ -23,6 +23,12 @@ const Region& charge_of(const Scene& scene) {
   throw std::invalid_argument("scene " + scene.name + " has no circle region (charge)");
 }
 
+bool active(const ParticleView& p, std::size_t i) {
+  return p.region[i] != static_cast<std::int8_t>(ParticleRegion::boundary);
+}
+
+}  // namespace
+
 double farthest_corner(const Scene& scene, std::array<double, 2> c) {
   double far = 0.0;
   for (double x : {scene.domain.x_min, scene.domain.x_max}) {
@@ -33,11 +39,20 @@ double farthest_corner(const Scene& scene, std::array<double, 2> c) {
   return far;
 }
 
-bool active(const ParticleView& p, std::size_t i) {
-  return p.region[i] != static_cast<std::int8_t>(ParticleRegion::boundary);
+std::array<double, 2> blast_charge_center(const Scene& scene) {
+  return scene.probes.center.value_or(charge_of(scene).center);
 }
 
-}  // namespace
+RadialSolver radial_solver_of(const Scene& scene, int cells, double outer_radius) {
+  const Region& charge = charge_of(scene);
+  const GasState inside = charge.state, outside = scene.ambient;
+  const double radius = charge.radius;
+  auto state = [&](double r) {
+    const GasState& s = r < radius ? inside : outside;
+    return Primitive{s.density, 0.0, 0.0, s.pressure};
+  };
+  return RadialSolver(scene.gamma, outer_radius, cells, state);
+}
 
 RadialAnswer sedov_answer(const Scene& scene, double time) {
   const Region& charge = charge_of(scene);
@@ -57,15 +72,8 @@ RadialAnswer sedov_answer(const Scene& scene, double time) {
 }
 
 RadialAnswer radial_solver_answer(const Scene& scene, double time, int cells) {
-  const Region& charge = charge_of(scene);
-  const GasState inside = charge.state, outside = scene.ambient;
-  const double radius = charge.radius;
-  auto state = [&](double r) {
-    const GasState& s = r < radius ? inside : outside;
-    return Primitive{s.density, 0.0, 0.0, s.pressure};
-  };
-  const std::array<double, 2> center = scene.probes.center.value_or(charge.center);
-  RadialSolver solver(scene.gamma, farthest_corner(scene, center), cells, state);
+  const std::array<double, 2> center = blast_charge_center(scene);
+  RadialSolver solver = radial_solver_of(scene, cells, farthest_corner(scene, center));
   solver.advance_to(time);
   auto profile = std::make_shared<RadialProfile1D>(solver.profile());
   RadialAnswer answer;

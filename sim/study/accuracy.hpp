@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 
+#include "reference/radial_solver.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 
@@ -34,6 +35,17 @@ struct RadialAnswer {
 
 /// The Sedov-Taylor answer of a blast scene at `time` (energy of the first circle region).
 [[nodiscard]] RadialAnswer sedov_answer(const Scene& scene, double time);
+
+/// The blast centre of a scene: [probes] center, else the centre of its first circle region.
+/// Throws std::invalid_argument when the scene has no circle region (no charge).
+[[nodiscard]] std::array<double, 2> blast_charge_center(const Scene& scene);
+
+/// The distance from `center` to the farthest corner of the scene's domain.
+[[nodiscard]] double farthest_corner(const Scene& scene, std::array<double, 2> center);
+
+/// The 1D radial solver at t = 0 on the scene's ambient gas and first circle region (the
+/// charge), `cells` cells on [0, outer_radius]. Throws std::invalid_argument without a charge.
+[[nodiscard]] RadialSolver radial_solver_of(const Scene& scene, int cells, double outer_radius);
 
 /// The 1D radial solver from the scene's ambient gas and first circle region, run to `time` on
 /// `cells` cells out to the farthest corner of the domain.

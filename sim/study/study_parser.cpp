@@ -38,35 +38,9 @@ std::string literal(const toml::node& node) {
   return {};
 }
 
-/// A list of strings under `key` (absent: `fallback`); problems are logged at the key.
-std::vector<std::string> string_list(const toml::table* table, SectionReader& in,
-                                     std::string_view key, bool required) {
-  std::vector<std::string> out;
-  const toml::node* node = table ? table->get(key) : nullptr;
-  if (!node) {
-    if (required) in.section_problem("missing required key '" + std::string(key) + "'");
-    return out;
-  }
-  const toml::array* array = node->as_array();
-  if (!array) {
-    in.problem(key, std::string(key) + " must be a list of strings, not a " +
-                        toml_type_name(*node));
-    return out;
-  }
-  for (const toml::node& element : *array) {
-    if (!element.is_string()) {
-      in.problem(key, std::string(key) + " must be a list of strings; it holds a " +
-                          toml_type_name(element));
-      return {};
-    }
-    out.push_back(element.as_string()->get());
-  }
-  return out;
-}
-
 std::vector<Method> methods_list(const toml::table* table, SectionReader& in, bool required) {
   std::vector<Method> methods;
-  for (const std::string& word : string_list(table, in, "methods", required)) {
+  for (const std::string& word : read_string_list(table, in, "methods", required)) {
     if (auto m = method_from(word)) {
       methods.push_back(*m);
     } else {
@@ -125,7 +99,7 @@ void read_study_section(const toml::table& root, const std::string& source, Stud
     if (in.valid(key) && list.empty()) in.problem(key, key + " must hold at least one cell size");
     study.method_resolutions[m] = std::move(list);
   }
-  study.overrides = string_list(table, in, "set", false);
+  study.overrides = read_string_list(table, in, "set", false);
   study.set_location = location_of(table, "set", source);
   study.reference = in.string("reference") == "radial" ? StudyReference::radial
                                                         : StudyReference::scene;

@@ -9,8 +9,8 @@ file(GLOB_RECURSE blast_scene_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scen
 foreach(scene_file ${blast_scene_files})
   file(RELATIVE_PATH scene_name ${PROJECT_SOURCE_DIR}/scenes ${scene_file})
   string(REPLACE ".toml" "" scene_name ${scene_name})
-  if(scene_name MATCHES "^studies/")
-    continue()  # study files are not scenes
+  if(scene_name MATCHES "^(studies|compare)/")
+    continue()  # study and compare files are not scenes
   endif()
   add_test(NAME smoke.${scene_name}
            COMMAND blast run ${scene_file} --set time.max_steps=3 --quiet

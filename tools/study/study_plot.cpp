@@ -11,8 +11,6 @@
 #include "study/study_report.hpp"
 
 namespace blast::tools {
-namespace {
-
 // One colour per method, so that a method keeps its colour across studies; further curves of the
 // same method (other axis values) take the next colours of the palette.
 render::Rgba method_colour(Method m) {
@@ -26,6 +24,8 @@ render::Rgba method_colour(Method m) {
   }
   return {0, 0, 0, 255};
 }
+
+namespace {
 
 const render::Rgba k_palette[] = {{214, 39, 40, 255},  {148, 103, 189, 255}, {140, 86, 75, 255},
                                   {227, 119, 194, 255}, {127, 127, 127, 255}, {188, 189, 34, 255},
