@@ -30,3 +30,10 @@ target_link_libraries(test_study PRIVATE blast_render)
 target_compile_definitions(test_study PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
 add_dependencies(test_study blast)
 blast_add_test(test_study_unit unit study_analysis_test.cpp study_points_test.cpp)
+
+# `blast compare`: a tiny comparison end to end, --reuse, and the compare file's error messages.
+blast_add_test(test_compare tools compare_test.cpp)
+target_link_libraries(test_compare PRIVATE blast_render)
+target_compile_definitions(test_compare PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
+add_dependencies(test_compare blast)
+blast_add_test(test_compare_unit unit compare_analysis_test.cpp)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "compare/compare_reference.hpp"
 #include "render/lineout/line_plot.hpp"

@@ -21,7 +21,7 @@ std::string number(double v, const char* format = "%.10g") {
 
 std::string or_dash(const std::string& s) { return s.empty() ? "-" : s; }
 
-std::string micro(double t) { return number(t * 1e6, "%.4g"); }
+std::string micro(double t) { return number(t * 1e6, "%.6g"); }
 
 const MethodData* find(const CompareData& data, Method m) {
   for (const MethodData& d : data.methods) {
