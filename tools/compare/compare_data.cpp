@@ -32,7 +32,7 @@ TimeSeries series(const std::vector<double>& t, const std::vector<double>& v) {
 std::optional<fs::path> state_at(const fs::path& dir, double time) {
   for (const StateFileEntry& f : list_state_files(dir / "states")) {
     try {
-      if (same_time(read_state_header(f.path).snapshot.time, time)) return f.path;
+      if (same_time(read_state_header(f.path).time, time)) return f.path;
     } catch (const StateFileError&) {
       // unreadable: not this one
     }

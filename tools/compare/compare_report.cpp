@@ -231,12 +231,14 @@ std::string report_markdown(const Compare& compare, const CompareRuns& runs,
                                               value_at(data.sedov_shock, t))))
             << " at " << micro(t) << " µs";
       }
-      out << " (reference over Sedov-Taylor); the peak density approaches the strong-shock "
-             "value (gamma + 1) / (gamma - 1) rho_0 = "
+      out << " (reference over Sedov-Taylor). Behind a Sedov-Taylor front the density is the "
+             "strong-shock value (gamma + 1) / (gamma - 1) rho_0 = "
           << number((s.gamma + 1.0) / (s.gamma - 1.0) * s.ambient.density, "%.4g")
-          << " kg/m³ only as the shock weakens the charge's influence (reference: "
+          << " kg/m³; the reference's peak is "
+          << or_dash(number(value_at(data.reference_peak, compare.times.front()), "%.4g"))
+          << " kg/m³ at " << micro(compare.times.front()) << " µs and "
           << or_dash(number(value_at(data.reference_peak, compare.times.back()), "%.4g"))
-          << " kg/m³ at " << micro(compare.times.back()) << " µs).\n";
+          << " kg/m³ at " << micro(compare.times.back()) << " µs.\n";
     }
   }
   out << "\n## Figures\n\n![wall time](runtime.png)\n\n![speed-up](speedup.png)\n\n"

@@ -76,7 +76,7 @@ std::string reuse_problem(const Scene& scene, const fs::path& dir,
   std::vector<double> state_times;
   for (const StateFileEntry& f : list_state_files(dir / "states")) {
     try {
-      state_times.push_back(read_state_header(f.path).snapshot.time);
+      state_times.push_back(read_state_header(f.path).time);
     } catch (const StateFileError&) {
       // a damaged file counts as missing
     }
