@@ -9,8 +9,8 @@ file(GLOB_RECURSE blast_scene_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scen
 foreach(scene_file ${blast_scene_files})
   file(RELATIVE_PATH scene_name ${PROJECT_SOURCE_DIR}/scenes ${scene_file})
   string(REPLACE ".toml" "" scene_name ${scene_name})
-  if(scene_name MATCHES "^studies/")
-    continue()  # study files are not scenes
+  if(scene_name MATCHES "^(studies|compare)/")
+    continue()  # study and compare files are not scenes
   endif()
   add_test(NAME smoke.${scene_name}
            COMMAND blast run ${scene_file} --set time.max_steps=3 --quiet
@@ -30,3 +30,10 @@ target_link_libraries(test_study PRIVATE blast_render)
 target_compile_definitions(test_study PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
 add_dependencies(test_study blast)
 blast_add_test(test_study_unit unit study_analysis_test.cpp study_points_test.cpp)
+
+# `blast compare`: a tiny comparison end to end, --reuse, and the compare file's error messages.
+blast_add_test(test_compare tools compare_test.cpp)
+target_link_libraries(test_compare PRIVATE blast_render)
+target_compile_definitions(test_compare PRIVATE BLAST_EXECUTABLE="$<TARGET_FILE:blast>")
+add_dependencies(test_compare blast)
+blast_add_test(test_compare_unit unit compare_analysis_test.cpp)
