@@ -6,7 +6,7 @@
 //  - absolute: |grad q| > threshold_q, as the paper's code (24 for its dimensionless blast);
 //  - normalised: |grad q| dx / max(|q|, q_ref) > threshold_q, dimensionless, so that one
 //    threshold carries from one scene or unit system to another: the cell-to-cell jump relative
-//    to the local value, or to the ambient gas's q_ref where the local value is smaller (the
+//    to the local value, or to q_ref (the initial states' smallest value) where the local value is smaller (the
 //    near-vacuum inside a blast, whose density falls smoothly by orders of magnitude, is not a
 //    wave SPH must resolve); velocities relative to max(|v|, local sound speed, q_ref) — a
 //    Mach-number jump, finite where v crosses zero.

@@ -16,12 +16,12 @@ const SectionSpec& hybrid_section() {
       {integer_param("beta", "4", "-", "FVM cell size / particle spacing (paper: 4)",
                      in_range({1.0, true}, {64.0, true})),
        string_param("threshold_mode", "\"normalised\"",
-                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: the ambient gas; velocities also against the local sound speed); "
+                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: the smallest value among the ambient gas and the regions; velocities also against the local sound speed); "
                     "absolute: |grad q| (the paper's code)",
                     {"normalised", "absolute"}),
        real_param("density_threshold", "0.05", "-", "flag where the density gradient exceeds this"),
        real_param("velocity_threshold", "0.05", "-",
-                  "flag where a velocity gradient exceeds this (normalised by the ambient sound "
+                  "flag where a velocity gradient exceeds this (normalised by the sound "
                   "speed)"),
        real_param("pressure_threshold", "0.05", "-",
                   "flag where the pressure gradient exceeds this"),

@@ -34,11 +34,21 @@ hybrid::FlagCriteria flag_criteria(const Scene& scene) {
                                                              : hybrid::ThresholdMode::normalised;
   c.threshold = {p.density_threshold, p.velocity_threshold, p.velocity_threshold,
                  p.pressure_threshold};
-  // Normalised thresholds compare with the ambient gas where the local value is smaller (see
-  // flagging.hpp); velocities also with the local sound speed.
+  // Normalised thresholds compare with a reference where the local value is smaller (see
+  // flagging.hpp): the smallest density, pressure and sound speed of the initial states (the
+  // ambient gas and the regions). In a blast that is the ambient air; in Sod's tube the
+  // low-pressure side — with the dense left side as the reference, the contact's jump of 0.16
+  // was a normalised 0.05 per cell and left to the coarse FVM, which smeared it.
   const IdealGas gas{scene.gamma};
-  const double sound = gas.sound_speed(scene.ambient.density, scene.ambient.pressure);
-  c.reference = {scene.ambient.density, sound, sound, scene.ambient.pressure};
+  double density = scene.ambient.density, pressure = scene.ambient.pressure;
+  double sound = gas.sound_speed(density, pressure);
+  for (const Region& region : scene.regions) {
+    const Primitive q = region_state(region, scene.gamma);
+    density = std::min(density, q.density);
+    pressure = std::min(pressure, q.pressure);
+    sound = std::min(sound, gas.sound_speed(q.density, q.pressure));
+  }
+  c.reference = {density, sound, sound, pressure};
   c.gamma = scene.gamma;
   c.flag_expanding = p.flag_expanding;
   return c;
