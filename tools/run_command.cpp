@@ -86,8 +86,11 @@ int run(const RunOptions& options) {
   try {
     const RunDirectory dir = RunDirectory::prepare(
         scene, resuming ? resume_output_root(options.resume_dir, scene) : options.output_root);
-    dir.write_scene(scene);
     auto simulation = make_simulation(scene);
+    if (!resuming && dir.remove_previous_outputs() > 0 && !options.quiet) {
+      std::cerr << "replacing the earlier run in " << dir.path().string() << "/\n";
+    }
+    dir.write_scene(scene);
     std::optional<ResumePoint> resume;
     if (resuming) resume = resume_run(options.resume_dir, scene, *simulation, std::cerr);
 

@@ -55,6 +55,28 @@ RunDirectory RunDirectory::prepare(const Scene& scene, const std::string& root_o
   return RunDirectory(path);
 }
 
+std::size_t RunDirectory::remove_previous_outputs() const {
+  std::size_t removed = 0;
+  for (const char* name : {"frames", "lineouts", "states", "probes.csv", "log.txt"}) {
+    std::error_code error;
+    const std::uintmax_t count = std::filesystem::remove_all(path_ / name, error);
+    if (error) {
+      throw std::runtime_error("cannot remove the earlier run's " + (path_ / name).string() +
+                               ": " + error.message());
+    }
+    removed += static_cast<std::size_t>(count);
+  }
+  // The logs a resumed run kept (log.before-<step>.txt).
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(path_, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("log.before-") && name.ends_with(".txt")) {
+      removed += std::filesystem::remove(entry.path(), error) ? 1 : 0;
+    }
+  }
+  return removed;
+}
+
 void RunDirectory::write_scene(const Scene& scene) const {
   write_file_atomically(file("scene.toml"), scene.source_text);
   write_file_atomically(file("scene.resolved.toml"), resolved_scene_toml(scene));

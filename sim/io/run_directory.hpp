@@ -24,6 +24,11 @@ class RunDirectory {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
   [[nodiscard]] std::filesystem::path file(std::string_view name) const { return path_ / name; }
 
+  /// A fresh run replaces an earlier run's outputs in this folder (frames/, lineouts/, states/,
+  /// probes.csv, log.txt, a resumed run's log.before-*.txt), so that frames or states of the old run, at steps the new one does
+  /// not reach, are not mistaken for the new run's. Returns how many entries were removed.
+  /// Never called when resuming.
+  std::size_t remove_previous_outputs() const;
   /// Copies the scene that runs (scene.toml) and its fully resolved form (scene.resolved.toml).
   void write_scene(const Scene& scene) const;
 

@@ -94,6 +94,38 @@ TEST_CASE("blast run --resume continues a run to a bit-identical end, probes app
   CHECK_THAT(r.output, Catch::Contains("either a scene file or --resume"));
 }
 
+TEST_CASE("a fresh blast run replaces the earlier run's states and probes in its folder",
+          "[io]") {
+  const fs::path dir = fresh_directory("cli-rerun");
+  {
+    std::string text = blast_scene_text();
+    text.replace(text.find("[probes]\nenabled = false"), 24, "[probes]\nenabled = true");
+    std::ofstream(dir / "io-blast.toml") << text;
+  }
+  const std::string scene = (dir / "io-blast.toml").string();
+  const std::string output = " --quiet --output " + (dir / "runs").string();
+  Result r = run_blast("run " + scene + output);
+  REQUIRE(r.exit_code == 0);
+  const fs::path run = dir / "runs" / "io-blast";
+  const auto first = list_state_files(run / "states");
+  REQUIRE(first.back().step > 9);
+  // The second, shorter run: nothing of the first may remain.
+  r = run_blast("run " + scene + " --output " + (dir / "runs").string() +
+                " --set time.max_steps=9");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.output, Catch::Contains("replacing the earlier run in " + run.string()));
+  const auto second = list_state_files(run / "states");
+  REQUIRE(!second.empty());
+  CHECK(second.back().step == 9);
+  const auto rows = lines(run / "probes.csv");
+  CHECK(rows.back().find(",9,") != std::string::npos);
+  // A scene that fails to build leaves the earlier run alone.
+  r = run_blast("run " + scene + output + " --set domain.cell_size=10.0");
+  CHECK(r.exit_code != 0);
+  CHECK(list_state_files(run / "states").size() == second.size());
+}
+
 TEST_CASE("blast inspect summarises a state and names what is wrong with a bad file", "[io]") {
   const fs::path dir = fresh_directory("cli-inspect");
   std::ofstream(dir / "io-blast.toml") << blast_scene_text("primitives = true\n");
