@@ -5,6 +5,7 @@
 
 #include <functional>
 
+#include "run/probes.hpp"
 #include "run/simulation.hpp"
 
 namespace blast::hybrid {
@@ -20,6 +21,18 @@ namespace blast::hybrid {
                                       int beta,
                                       const std::function<double(double, double)>& exact_density,
                                       double x_low, double x_high);
+
+/// The hybrid's radial density profile, from what carries the gas where: the active particles
+/// of SPH-active cells and, elsewhere, each cell's value at its beta x beta lattice sites (as
+/// density_l1_error samples it), in rings of `bin_width` (the particle spacing) around `center`.
+/// The coarse cells alone put a shock the particles resolve a cell behind it, smeared.
+[[nodiscard]] RadialProfile radial_density_profile(const GridView& grid,
+                                                   const ParticleView& particles, int beta,
+                                                   std::array<double, 2> center, double bin_width);
+
+/// The densest of the active particles in SPH-active cells and the other cells.
+[[nodiscard]] PeakDensity peak_density(const GridView& grid, const ParticleView& particles,
+                                       std::array<double, 2> center);
 
 /// Particles per SPH-active or boundary cell is beta^2 on a full lattice; this counts the
 /// interior cells in each region, [fvm_only, sph_boundary, sph_active].

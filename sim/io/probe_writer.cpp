@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hybrid/hybrid_probes.hpp"
 #include "run/probes.hpp"
 #include "sph/particle_probes.hpp"
 
@@ -42,14 +43,26 @@ void ProbeWriter::write_row(const RunView& view) {
   last_row_step_ = view.step;
   const Totals totals = view.simulation.totals();
   double peak = 0.0, peak_radius = 0.0, shock = 0.0;
-  if (auto grid = view.simulation.grid()) {
+  const auto grid = view.simulation.grid();
+  const auto particles = view.simulation.particles();
+  if (grid && grid->region && particles && view.scene.method == Method::hybrid) {
+    // The hybrid: its particles where SPH is active, its cells elsewhere, sampled on the
+    // particle lattice (rings of the particle spacing, as SPH's).
+    const PeakDensity p = hybrid::peak_density(*grid, *particles, center_);
+    peak = p.density;
+    peak_radius = p.radius;
+    const int beta = view.scene.hybrid.beta;
+    shock = shock_radius(hybrid::radial_density_profile(*grid, *particles, beta, center_,
+                                                        grid->geometry->dx / beta),
+                         view.scene.ambient.density);
+  } else if (grid) {
     const PeakDensity p = peak_density(*grid->geometry, *grid->conserved, center_);
     peak = p.density;
     peak_radius = p.radius;
     const RadialProfile profile = radial_density_profile(*grid->geometry, *grid->conserved,
                                                          center_, grid->geometry->dx);
     shock = shock_radius(profile, view.scene.ambient.density);
-  } else if (auto particles = view.simulation.particles()) {
+  } else if (particles) {
     // SPH alone: its active particles, in rings of the initial particle spacing (as the grid's
     // rings are one cell), so that the SPH rows are comparable with the FVM's.
     const PeakDensity p = sph::peak_density(*particles, center_);
