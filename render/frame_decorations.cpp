@@ -60,17 +60,23 @@ void draw_legend(Image& image, const PixelRect& plot, const Font& font,
   const int row = font.line_height() + pad / 2;
   int widest = 0;
   for (const auto& e : entries) widest = std::max(widest, text_width(font, e.label));
-  const int width = pad + swatch + pad + widest + pad;
-  const int height = pad + static_cast<int>(entries.size()) * row + pad / 2;
+  // A column of entries in the plot's lower left; in a plot too low for it (a shock tube's
+  // strip), one row along the plot's bottom instead, so that it never covers the title.
+  const int entry_width = pad + swatch + pad + widest + pad;
+  const int column_height = pad + static_cast<int>(entries.size()) * row + pad / 2;
+  const bool one_row = column_height > plot.height - 2 * pad;
+  const int width = one_row ? static_cast<int>(entries.size()) * entry_width : entry_width;
+  const int height = one_row ? pad + row + pad / 2 : column_height;
   const int x = plot.x + pad, y = plot.y + plot.height - pad - height;
-  for (int yy = y; yy < y + height; ++yy) {
+  for (int yy = std::max(y, plot.y); yy < y + height; ++yy) {
     for (int xx = x; xx < x + width; ++xx) image.blend(xx, yy, {0, 0, 0, 255}, 0.6f);
   }
   for (std::size_t k = 0; k < entries.size(); ++k) {
-    const int top = y + pad + static_cast<int>(k) * row;
+    const int left = one_row ? x + static_cast<int>(k) * entry_width : x;
+    const int top = one_row ? y + pad : y + pad + static_cast<int>(k) * row;
     const int baseline = top + font.ascender();
-    image.fill({x + pad, baseline - swatch, swatch, swatch}, entries[k].colour);
-    draw_text(image, font, entries[k].label, x + pad + swatch + pad, baseline, k_frame_text);
+    image.fill({left + pad, baseline - swatch, swatch, swatch}, entries[k].colour);
+    draw_text(image, font, entries[k].label, left + pad + swatch + pad, baseline, k_frame_text);
   }
 }
 
