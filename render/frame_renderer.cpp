@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 #include "render/field_values.hpp"
@@ -21,9 +22,31 @@ namespace blast::render {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+/// Wall and process CPU time of one phase.
+class PhaseTimer {
+ public:
+  PhaseTimer() : wall_(Clock::now()), cpu_(process_cpu_seconds()) {}
+  /// Stores the time since the start (or the last lap) and starts again.
+  void lap(double& wall, double& cpu) {
+    const auto now = Clock::now();
+    const double now_cpu = process_cpu_seconds();
+    wall = std::chrono::duration<double>(now - wall_).count();
+    cpu = now_cpu - cpu_;
+    wall_ = now;
+    cpu_ = now_cpu;
+  }
+
+ private:
+  Clock::time_point wall_;
+  double cpu_;
+};
 
 std::vector<LegendEntry> legend_entries(bool particles, bool removed, bool cells) {
   std::vector<LegendEntry> entries;
@@ -103,14 +126,15 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
   const RenderControls& c = controls_;
 
   // 1.
-  auto start = Clock::now();
+  PhaseTimer timer;
   if (request.grid) {
     grid_field_values(*request.grid, request.gas, c.field, cells_);
   } else {
     cells_.clear();
   }
   frame.scale = colour_range(g, request);
-  frame.timings.field = seconds_since(start);
+  FrameTimings& t = frame.timings;
+  timer.lap(t.wall.field, t.cpu.field);
 
   // 2.
   const bool decorated = c.title || c.colour_bar;
@@ -123,8 +147,10 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
   const FrameLayout layout = frame_layout(layout_request);
   const PixelMapping mapping{layout_request.view, layout.plot.width, layout.plot.height};
 
+  // The layout counts with the decorations.
+  timer.lap(t.wall.decorations, t.cpu.decorations);
+
   // 3.
-  start = Clock::now();
   // Without a grid there is nothing under the particles: colour them by the field, opaque.
   const ParticleColouring colouring = !request.grid && c.particles == ParticleColouring::region
                                           ? ParticleColouring::field
@@ -142,10 +168,9 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
     particles =
         &particles_.draw(mapping, with_particles ? *request.particles : empty, style, removed);
   }
-  frame.timings.particles = seconds_since(start);
+  timer.lap(t.wall.particles, t.cpu.particles);
 
   // 4.
-  start = Clock::now();
   if (!context_) {
     context_ = context_factory_(c.backend);
     if (!context_) throw std::runtime_error("no OpenGL context");
@@ -170,10 +195,9 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
   in.particles = particles ? particles->data() : nullptr;
   in.background = k_frame_background;
   pass_->draw(in, frame.image);
-  frame.timings.gl = seconds_since(start);
+  timer.lap(t.wall.gl, t.cpu.gl);
 
   // 5.
-  start = Clock::now();
   frame.title = request.scene.name + "   " + field_label(c.field) +
                 "   t = " + format_number(request.time) + "   step " + std::to_string(request.step);
   if (c.title) draw_title(frame.image, layout, *font_, frame.title);
@@ -187,7 +211,10 @@ const Frame& FrameRenderer::render(const FrameRequest& request) {
     draw_legend(frame.image, layout.plot, *font_,
                 legend_entries(region_particles, !removed.x.empty(), overlay));
   }
-  frame.timings.decorations = seconds_since(start);
+  double wall = 0.0, cpu = 0.0;
+  timer.lap(wall, cpu);
+  t.wall.decorations += wall;
+  t.cpu.decorations += cpu;
   return frame;
 }
 

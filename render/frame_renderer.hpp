@@ -35,12 +35,18 @@ struct FrameRequest {
   long step = 0;
 };
 
-/// Wall-clock seconds of the phases of one frame.
-struct FrameTimings {
+/// Seconds spent in the phases of one frame.
+struct PhaseSeconds {
   double field = 0.0;        ///< cell values (and the automatic range)
   double particles = 0.0;    ///< splatting or points
   double gl = 0.0;           ///< uploads, draw, read-back (and context creation, once)
   double decorations = 0.0;  ///< title, colour bar, legend
+};
+
+/// Wall clock, and CPU time of the whole process (every thread, llvmpipe's included): on a
+/// shared machine the CPU time is the steadier measure of the work.
+struct FrameTimings {
+  PhaseSeconds wall, cpu;
 };
 
 struct Frame {

@@ -3,9 +3,12 @@
 //
 // The scene: a 1024 x 1024 grid holding a blast-like density (a ring), and 1M particles in an
 // annulus around it at 1.3 h / spacing (the hybrid's SPH band around the shock). The GL context
-// is made once, before timing. Counters give the phases of the last frame in ms.
+// is made once, before timing. Counters give the phases' mean wall and CPU time in ms; the CPU
+// column is the whole process's (all threads, llvmpipe's included), steadier than wall time on
+// a shared machine.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -85,14 +88,29 @@ void frame_benchmark(benchmark::State& bench, ParticleColouring colouring, Parti
   particles.count = std::min(particles.count, particle_count);
   const FrameRequest request{s.scene, s.grid(), s.gas, &particles, nullptr, 0.1, 100};
   const Frame* frame = &renderer.render(request);  // makes the context, compiles the shaders
+  FrameTimings sum;
+  auto add = [](PhaseSeconds& total, const PhaseSeconds& one) {
+    total.field += one.field;
+    total.particles += one.particles;
+    total.gl += one.gl;
+    total.decorations += one.decorations;
+  };
   for (auto _ : bench) {
     frame = &renderer.render(request);
     benchmark::DoNotOptimize(frame->image.data());
+    add(sum.wall, frame->timings.wall);
+    add(sum.cpu, frame->timings.cpu);
   }
-  bench.counters["field_ms"] = 1e3 * frame->timings.field;
-  bench.counters["particles_ms"] = 1e3 * frame->timings.particles;
-  bench.counters["gl_ms"] = 1e3 * frame->timings.gl;
-  bench.counters["decorations_ms"] = 1e3 * frame->timings.decorations;
+  // Means over the iterations, in ms: wall, and CPU of the whole process (all threads).
+  const double per = 1e3 / static_cast<double>(std::max<benchmark::IterationCount>(1, bench.iterations()));
+  bench.counters["field_ms"] = per * sum.wall.field;
+  bench.counters["particles_ms"] = per * sum.wall.particles;
+  bench.counters["gl_ms"] = per * sum.wall.gl;
+  bench.counters["decorations_ms"] = per * sum.wall.decorations;
+  bench.counters["field_cpu_ms"] = per * sum.cpu.field;
+  bench.counters["particles_cpu_ms"] = per * sum.cpu.particles;
+  bench.counters["gl_cpu_ms"] = per * sum.cpu.gl;
+  bench.counters["decorations_cpu_ms"] = per * sum.cpu.decorations;
   bench.SetLabel(renderer.context_description());
 }
 
@@ -126,11 +144,11 @@ void BM_PngEncode(benchmark::State& bench) {
   bench.counters["bytes"] = static_cast<double>(bytes);
 }
 
-BENCHMARK(BM_Frame1M_SplatRegion)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Frame1M_SplatField)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Frame1M_Points)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_FrameNoParticles)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PngEncode)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Frame1M_SplatRegion)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_Frame1M_SplatField)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_Frame1M_Points)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_FrameNoParticles)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_PngEncode)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
 
