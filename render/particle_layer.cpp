@@ -30,14 +30,14 @@ int region_channel(std::int8_t region) {
 }
 
 /// A byte from a value in [0, 255.5): round half up without a library call (the compositing
-/// runs a million times a frame).
-std::uint8_t to_byte(double v) {
-  return static_cast<std::uint8_t>(v + 0.5);
+/// runs a million times a frame). Float: a byte needs far less than its 24 bits.
+std::uint8_t to_byte(float v) {
+  return static_cast<std::uint8_t>(v + 0.5f);
 }
 
 /// Premultiplied RGBA of colour c at opacity alpha.
-std::array<std::uint8_t, 4> premultiplied(Rgba c, double alpha) {
-  return {to_byte(c.r * alpha), to_byte(c.g * alpha), to_byte(c.b * alpha), to_byte(255.0 * alpha)};
+std::array<std::uint8_t, 4> premultiplied(Rgba c, float alpha) {
+  return {to_byte(c.r * alpha), to_byte(c.g * alpha), to_byte(c.b * alpha), to_byte(255.0f * alpha)};
 }
 
 void put(std::vector<std::uint8_t>& layer, int width, int height, int i, int j,
@@ -80,7 +80,8 @@ void ParticleLayer::draw_points(const PixelMapping& map, const ParticleView& p,
     if (i + above < 0 || j + above < 0 || i - below >= map.width || j - below >= map.height) {
       continue;
     }
-    const auto value = premultiplied(particle_colour(p, k, style), style.opacity);
+    const auto value =
+        premultiplied(particle_colour(p, k, style), static_cast<float>(style.opacity));
     for (int dj = -below; dj <= above; ++dj) {
       for (int di = -below; di <= above; ++di)
         put(layer, map.width, map.height, i + di, j + dj, value);
@@ -92,45 +93,50 @@ void ParticleLayer::draw_splats(const PixelMapping& map, const ParticleView& p,
                                 const ParticleStyle& style) {
   std::vector<std::uint8_t>& layer = rgba_;
   const bool by_region = style.colouring == ParticleColouring::region;
+  // By region: each particle's volume into its region's channel. By field: volume and
+  // volume x field.
   const int channels = by_region ? 3 : 2;
-  std::vector<float>& amounts = amounts_;
-  amounts.assign(p.count * static_cast<std::size_t>(channels), 0.0f);
+  amounts_.resize(p.count * (by_region ? 1 : 2));
+  channel_.resize(by_region ? p.count : 0);
   const auto n = static_cast<std::ptrdiff_t>(p.count);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const double volume = p.mass[k] / p.density[k];
-    float* a = &amounts[static_cast<std::size_t>(k) * channels];
     if (by_region) {
-      a[region_channel(p.region ? p.region[k] : 2)] = static_cast<float>(volume);
+      amounts_[k] = static_cast<float>(volume);
+      channel_[k] = static_cast<std::uint8_t>(region_channel(p.region ? p.region[k] : 2));
     } else {
-      a[0] = static_cast<float>(volume);
-      a[1] = static_cast<float>(volume * particle_value(style.field, p, k));
+      amounts_[2 * k] = static_cast<float>(volume);
+      amounts_[2 * k + 1] = static_cast<float>(volume * particle_value(style.field, p, k));
     }
   }
-  const SplatLayers& splat = splatter_.splat(
-      map, {p.count, p.position_x, p.position_y, p.smoothing_length, channels, amounts});
+  const SplatLayers& splat =
+      splatter_.splat(map, {p.count, p.position_x, p.position_y, p.smoothing_length, channels,
+                            amounts_, by_region ? channel_.data() : nullptr});
   const std::size_t plane = static_cast<std::size_t>(map.width) * map.height;
   const float* first = splat.values.data();
   const auto pixels = static_cast<std::ptrdiff_t>(plane);
+  const auto opacity = static_cast<float>(style.opacity);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < pixels; ++k) {
-    double coverage = first[k];
+    float coverage = first[k];
     if (by_region) coverage += first[plane + k] + first[2 * plane + k];
-    if (!(coverage > 0.0)) continue;
+    if (!(coverage > 0.0f)) continue;
     Rgba c;
     if (by_region) {
-      double r = 0, g = 0, b = 0;
+      float r = 0, g = 0, b = 0;
       for (int ch = 0; ch < 3; ++ch) {
-        const double w = first[ch * plane + k] / coverage;
+        const float w = first[ch * plane + k] / coverage;
         r += w * k_region_colour[ch].r;
         g += w * k_region_colour[ch].g;
         b += w * k_region_colour[ch].b;
       }
-      c = {to_byte(r), to_byte(g), to_byte(b), 255};
+      c = {to_byte(std::min(r, 255.0f)), to_byte(std::min(g, 255.0f)), to_byte(std::min(b, 255.0f)),
+           255};
     } else {
       c = style.colormap->at(style.scale.position(first[plane + k] / coverage));
     }
-    const auto value = premultiplied(c, style.opacity * std::min(1.0, 2.0 * coverage));
+    const auto value = premultiplied(c, opacity * std::min(1.0f, 2.0f * coverage));
     std::memcpy(&layer[static_cast<std::size_t>(k) * 4], value.data(), 4);
   }
 }

@@ -47,6 +47,7 @@ class ParticleLayer {
 
   Splatter splatter_;
   std::vector<float> amounts_;
+  std::vector<std::uint8_t> channel_;  ///< region channel per particle
   std::vector<std::uint8_t> rgba_;
 };
 

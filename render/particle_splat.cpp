@@ -1,22 +1,28 @@
 // See particle_splat.hpp. Steps:
-//   1. every particle in pixel units (centre, h), gathered in bands of rows (a stable counting
-//      sort), so that consecutive particles touch neighbouring pixels and their data is read
-//      in order, whatever order the simulation keeps them in (a random order costs several
-//      cache misses per particle: 4x slower for 1M particles);
+//   1. every particle in pixel units (centre, h), those whose support is far from the image
+//      dropped, the others gathered in bands of rows (a stable counting sort, in parallel), so that
+//      consecutive particles touch neighbouring pixels and their data is read in order,
+//      whatever order the simulation keeps them in (a random order costs several cache misses
+//      per particle: 4x slower for 1M particles), and each thread's particles cover one strip
+//      of rows;
 //   2. per particle, the 1D Gaussian weights of the columns and of the rows of its support and
 //      their sums (the kernel is a product, so this is O(width + height), not O(width x height));
+//      supports of up to k_lanes pixels per axis (the usual case: h of a pixel or less) in
+//      fixed-size arrays, branch-free;
 //   3. a_k a_i b_j / (sum_i a_i sum_j b_j A_pixel) into the pixels of the support that are in
-//      the image. Along an axis where the support holds no pixel centre (h much smaller than a
-//      pixel), the whole weight goes to the pixel that holds the particle.
+//      the image, in the thread's own layers. Along an axis where the support holds no pixel
+//      centre (h much smaller than a pixel), the whole weight goes to the pixel that holds the
+//      particle;
+//   4. the threads' layers summed in thread order over the rows each touched, which are zeroed
+//      again for the next frame (so no thread clears a whole image per frame).
 #include "render/particle_splat.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
-#include <array>
-#include <bit>
+#include <climits>
 #include <cmath>
-#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
@@ -30,163 +36,283 @@ constexpr int k_band_rows = 8;
 /// weights from the integral, h sqrt(pi) erf(3), exact far below float precision there.
 constexpr int k_max_summed = 4096;
 
-/// The weights of one axis: pixels [first, last] (clipped to [0, size)) with weights
-/// weights[offset + i - first]; `sum` over the whole support, inside the image or not.
-/// `first > last` when the footprint misses the image along this axis.
-struct AxisWeights {
+/// Supports of at most this many pixel centres per axis take the fixed-size path.
+constexpr int k_lanes = 8;
+
+/// The pixels of one axis under a particle's support: [start, start + count) is the whole
+/// support (or, for an `integral` one, only its part in the image), [first, last] its part in
+/// the image (first > last: the footprint misses the image). `own`: the support holds no
+/// pixel centre and the particle goes whole to the pixel under it.
+struct AxisSpan {
   int first = 0, last = -1;
-  std::size_t offset = 0;
+  int start = 0, count = 0;
+  bool own = false, integral = false;
+  [[nodiscard]] bool misses() const { return first > last; }
+};
+
+[[gnu::always_inline]] inline AxisSpan axis_span(float centre, float h, int size) {
+  AxisSpan s;
+  const bool positive = h > 0.0f;  // false for NaN
+  const float reach = positive ? static_cast<float>(k_kernel_support) * h : 0.0f;
+  // Far outside (or NaN): no pixel can be touched; also keeps the conversions below in range.
+  if (!(centre + reach > -1.0f && centre - reach < static_cast<float>(size) + 1.0f)) return s;
+  const float lo = std::ceil(centre - reach - 0.5f), hi = std::floor(centre + reach - 0.5f);
+  if (!positive || !(lo <= hi)) {
+    const float own = std::floor(centre);
+    if (own >= 0.0f && own < static_cast<float>(size)) {
+      s.first = s.last = s.start = static_cast<int>(own);
+      s.count = 1;
+      s.own = true;
+    }
+    return s;
+  }
+  s.first = static_cast<int>(std::max(lo, 0.0f));
+  s.last = static_cast<int>(std::min(hi, static_cast<float>(size - 1)));
+  if (s.misses()) return s;
+  if (hi - lo >= static_cast<float>(k_max_summed)) {
+    s.integral = true;
+    s.start = s.first;
+    s.count = s.last - s.first + 1;
+    return s;
+  }
+  s.start = static_cast<int>(lo);
+  s.count = static_cast<int>(hi - lo) + 1;
+  return s;
+}
+
+/// One thread's weight arrays: fixed lanes for small supports, vectors for large ones.
+struct Scratch {
+  alignas(32) float columns_small[k_lanes];
+  alignas(32) float rows_small[k_lanes];
+  std::vector<float> columns_large, rows_large;
+};
+
+/// The weights of an axis of the support, and their sum over the whole support.
+struct Weights {
+  const float* start = nullptr;  ///< the weight of pixel span.start
   double sum = 0.0;
 };
 
-/// The Gaussian at t = (i + 0.5 - centre) / h for `count` consecutive pixels from i = start;
-/// returns their sum.
-double gaussians(const GaussianTable& gaussian, float centre, float h, int start, int count,
-                 float* out) {
+[[gnu::always_inline]] inline Weights axis_weights(const AxisSpan& s, float centre, float h,
+                                                   float* small, std::vector<float>& large) {
+  if (s.own) {
+    small[0] = 1.0f;
+    for (int k = 1; k < k_lanes; ++k) small[k] = 0.0f;
+    return {small, 1.0};
+  }
   const float inv_h = 1.0f / h;
+  const float base = static_cast<float>(s.start) + 0.5f - centre;
+  if (s.count <= k_lanes) {
+    // All lanes, those past the support zeroed: no branch and no reduction in the loop, so
+    // that it vectorises; then a fixed-order sum.
+#pragma omp simd
+    for (int k = 0; k < k_lanes; ++k) {
+      const float w = gaussian_shape((base + static_cast<float>(k)) * inv_h);
+      small[k] = k < s.count ? w : 0.0f;
+    }
+    const float sum = ((small[0] + small[1]) + (small[2] + small[3])) +
+                      ((small[4] + small[5]) + (small[6] + small[7]));
+    return {small, sum};
+  }
+  if (large.size() < static_cast<std::size_t>(s.count)) large.resize(s.count);
+  for (int k = 0; k < s.count; ++k) {
+    large[k] = gaussian_shape((base + static_cast<float>(k)) * inv_h);
+  }
+  if (s.integral) {
+    // Only the pixels in the image were weighed; the sum over the support is the integral.
+    return {large.data(), static_cast<double>(h) * std::sqrt(std::numbers::pi) *
+                              std::erf(k_kernel_support)};
+  }
   double sum = 0.0;
-  for (int k = 0; k < count; ++k) {
-    out[k] = gaussian((static_cast<float>(start + k) + 0.5f - centre) * inv_h);
-    sum += out[k];
-  }
-  return sum;
+  for (int k = 0; k < s.count; ++k) sum += large[k];
+  return {large.data(), sum};
 }
 
-AxisWeights axis_weights(const GaussianTable& gaussian, float centre, float h, int size,
-                         std::vector<float>& weights) {
-  AxisWeights a;
-  const float reach = static_cast<float>(k_kernel_support) * h;
-  const int i0 = static_cast<int>(std::ceil(centre - reach - 0.5f));
-  const int i1 = static_cast<int>(std::floor(centre + reach - 0.5f));
-  if (!(h > 0.0f) || i1 < i0) {
-    // No pixel centre in the support: all in the pixel that holds the centre.
-    const int own = static_cast<int>(std::floor(centre));
-    a.sum = 1.0;
-    if (own >= 0 && own < size) {
-      a.first = a.last = own;
-      weights[0] = 1.0f;
-    }
-    return a;
-  }
-  a.first = std::max(i0, 0);
-  a.last = std::min(i1, size - 1);
-  if (a.first > a.last) return a;
-  const int count = i1 - i0 + 1;
-  if (count > k_max_summed) {
-    // Only the pixels in the image, and the sum from the integral.
-    const int shown = a.last - a.first + 1;
-    if (weights.size() < static_cast<std::size_t>(shown)) weights.resize(shown);
-    gaussians(gaussian, centre, h, a.first, shown, weights.data());
-    a.sum = h * std::sqrt(std::numbers::pi) * std::erf(k_kernel_support);
-    return a;
-  }
-  if (weights.size() < static_cast<std::size_t>(count)) weights.resize(count);
-  a.sum = gaussians(gaussian, centre, h, i0, count, weights.data());
-  a.offset = static_cast<std::size_t>(a.first - i0);
-  return a;
-}
-
-/// A particle in pixel units: centre and smoothing length along columns and rows.
-struct PixelParticle {
-  float column, row, h_columns, h_rows;
-};
-
-struct ThreadBuffers {
-  std::vector<float> columns = std::vector<float>(64), rows = std::vector<float>(64);
-};
-
-void splat_one(const PixelMapping& map, const GaussianTable& gaussian, const PixelParticle& p,
-               const float* amount, int channels, ThreadBuffers& buffers, float* out) {
-  const AxisWeights a = axis_weights(gaussian, p.column, p.h_columns, map.width, buffers.columns);
-  if (a.first > a.last) return;
-  const AxisWeights b = axis_weights(gaussian, p.row, p.h_rows, map.height, buffers.rows);
-  if (b.first > b.last || !(a.sum > 0.0) || !(b.sum > 0.0)) return;
-  const double scale = 1.0 / (a.sum * b.sum * map.pixel_area());
-  const std::size_t plane = static_cast<std::size_t>(map.width) * map.height;
-  const float* column_weights = buffers.columns.data() + a.offset;
-  const float* row_weights = buffers.rows.data() + b.offset;
-  const int n = a.last - a.first + 1;
-  for (int c = 0; c < channels; ++c) {
-    const auto amount_c = static_cast<float>(amount[c] * scale);
-    if (amount_c == 0.0f) continue;
-    float* layer = out + c * plane + a.first;
+/// Adds amount x wa[i] x wb[j] to the pixels of the footprint in the image.
+[[gnu::always_inline]] inline void deposit(const AxisSpan& a, const Weights& wa, const AxisSpan& b,
+                                           const Weights& wb, float amount, int width,
+                                           float* layer) {
+  if (a.count <= k_lanes && a.start >= 0 && a.start + k_lanes <= width) {
+    // The lanes lie inside the rows: add all of them (zero past the support), one vector a row.
+    float* at = layer + a.start;
     for (int j = b.first; j <= b.last; ++j) {
-      const float row_amount = amount_c * row_weights[j - b.first];
-      float* dst = layer + static_cast<std::size_t>(j) * map.width;
-      for (int i = 0; i < n; ++i) dst[i] += row_amount * column_weights[i];
+      const float row_amount = amount * wb.start[j - b.start];
+      float* dst = at + static_cast<std::size_t>(j) * width;
+      for (int i = 0; i < k_lanes; ++i) dst[i] += row_amount * wa.start[i];
     }
+    return;
+  }
+  const float* column_weights = wa.start + (a.first - a.start);
+  const int n = a.last - a.first + 1;
+  float* at = layer + a.first;
+  for (int j = b.first; j <= b.last; ++j) {
+    const float row_amount = amount * wb.start[j - b.start];
+    float* dst = at + static_cast<std::size_t>(j) * width;
+    for (int i = 0; i < n; ++i) dst[i] += row_amount * column_weights[i];
   }
 }
 
 }  // namespace
 
-void Splatter::gather_in_bands(const PixelMapping& map, const SplatInput& in) {
-  const int bands = (map.height + k_band_rows - 1) / k_band_rows + 2;  // + below and above
-  band_of_.resize(in.count);
-  band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
-  for (std::size_t k = 0; k < in.count; ++k) {
-    const double row = map.row(in.y[k]);
-    const int band = !(row >= 0.0)       ? 0  // below the image, or NaN
-                     : row >= map.height ? bands - 1
-                                         : 1 + static_cast<int>(row) / k_band_rows;
-    band_of_[k] = band;
-    ++band_start_[static_cast<std::size_t>(band) + 1];
-  }
-  for (int b = 0; b < bands; ++b) band_start_[b + 1] += band_start_[b];
+void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads) {
+  const int bands = (map.height + k_band_rows - 1) / k_band_rows;
   const auto channels = static_cast<std::size_t>(in.channels);
-  particles_.resize(in.count);
-  amounts_.resize(in.count * channels);
+  const std::size_t per_particle = in.channel ? 1 : channels;
   const double to_columns = 1.0 / map.pixel_width(), to_rows = 1.0 / map.pixel_height();
-  for (std::size_t k = 0; k < in.count; ++k) {
-    const std::size_t at = band_start_[static_cast<std::size_t>(band_of_[k])]++;
-    particles_[at] = {static_cast<float>(map.column(in.x[k])), static_cast<float>(map.row(in.y[k])),
-                      static_cast<float>(in.h[k] * to_columns),
-                      static_cast<float>(in.h[k] * to_rows)};
-    std::copy_n(&in.amounts[k * channels], channels, &amounts_[at * channels]);
+  const double x0 = map.view.x_min, y0 = map.view.y_min;
+  const auto width = static_cast<float>(map.width), height = static_cast<float>(map.height);
+  auto pixel_particle = [&](std::size_t k) {
+    return PixelParticle{static_cast<float>((in.x[k] - x0) * to_columns),
+                         static_cast<float>((in.y[k] - y0) * to_rows),
+                         static_cast<float>(in.h[k] * to_columns),
+                         static_cast<float>(in.h[k] * to_rows)};
+  };
+  counts_.assign(static_cast<std::size_t>(threads) * bands, 0);
+  band_of_.resize(in.count);
+  // Sized for all: no allocation inside the parallel region.
+  particles_.resize(in.count);
+  amounts_.resize(in.count * per_particle);
+  channel_.resize(in.channel ? in.count : 0);
+  std::size_t total = 0;
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t k0 = in.count * t / threads, k1 = in.count * (t + 1) / threads;
+    std::size_t* mine = &counts_[t * bands];
+    for (std::size_t k = k0; k < k1; ++k) {
+      // A cheap test here (the exact one is the splat's): no pixel within the support's reach
+      // (or NaN). The band is the row of the centre, inside the image.
+      const PixelParticle p = pixel_particle(k);
+      const float reach_c = static_cast<float>(k_kernel_support) * std::max(p.h_columns, 0.0f);
+      const float reach_r = static_cast<float>(k_kernel_support) * std::max(p.h_rows, 0.0f);
+      const bool near = p.column + reach_c > -1.0f && p.column - reach_c < width + 1.0f &&
+                        p.row + reach_r > -1.0f && p.row - reach_r < height + 1.0f;
+      band_of_[k] = near ? static_cast<int>(std::clamp(p.row, 0.0f, height - 1.0f)) / k_band_rows
+                         : -1;
+      if (near) ++mine[band_of_[k]];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      // Band by band, thread by thread: the input order within a band (a stable sort).
+      std::size_t offset = 0;
+      for (int band = 0; band < bands; ++band) {
+        for (int u = 0; u < threads; ++u) {
+          std::size_t& c = counts_[static_cast<std::size_t>(u) * bands + band];
+          const std::size_t n = c;
+          c = offset;
+          offset += n;
+        }
+      }
+      total = offset;
+    }
+    for (std::size_t k = k0; k < k1; ++k) {
+      if (band_of_[k] < 0) continue;
+      const std::size_t at = mine[band_of_[k]]++;
+      particles_[at] = pixel_particle(k);
+      std::copy_n(&in.amounts[k * per_particle], per_particle, &amounts_[at * per_particle]);
+      if (in.channel) channel_[at] = in.channel[k];
+    }
+  }
+  particles_.resize(total);
+}
+
+void Splatter::sum_thread_layers(int channels) {
+  const auto rows = static_cast<std::ptrdiff_t>(channels) * layers_.height;
+  const auto width = static_cast<std::size_t>(layers_.width);
+  const int height = layers_.height;
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t r = 0; r < rows; ++r) {
+    const int j = static_cast<int>(r % height);
+    float* dst = layers_.values.data() + static_cast<std::size_t>(r) * width;
+    bool written = false;
+    for (ThreadLayers& mine : thread_layers_) {  // in thread order: the same bytes every time
+      if (j < mine.first_row || j > mine.last_row) continue;
+      float* src = mine.values.data() + static_cast<std::size_t>(r) * width;
+      if (written) {
+        for (std::size_t i = 0; i < width; ++i) dst[i] += src[i];
+      } else {
+        std::memcpy(dst, src, width * sizeof(float));
+        written = true;
+      }
+      std::memset(src, 0, width * sizeof(float));
+    }
+    if (!written) std::memset(dst, 0, width * sizeof(float));
   }
 }
 
 const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in) {
-  if (in.amounts.size() != in.count * static_cast<std::size_t>(in.channels)) {
-    throw std::invalid_argument("splat: amounts must hold count x channels values");
+  const std::size_t per_particle = in.channel ? 1 : static_cast<std::size_t>(in.channels);
+  if (in.amounts.size() != in.count * per_particle) {
+    throw std::invalid_argument(in.channel
+                                    ? "splat: amounts must hold one value per particle"
+                                    : "splat: amounts must hold count x channels values");
   }
-  const std::size_t size =
-      static_cast<std::size_t>(map.width) * map.height * static_cast<std::size_t>(in.channels);
+  if (in.channels < 1) throw std::invalid_argument("splat: at least one channel");
+  if (in.channel) {
+    for (std::size_t k = 0; k < in.count; ++k) {
+      if (in.channel[k] >= in.channels) throw std::invalid_argument("splat: channel out of range");
+    }
+  }
+  const std::size_t plane = static_cast<std::size_t>(map.width) * map.height;
+  const std::size_t size = plane * static_cast<std::size_t>(in.channels);
   layers_.width = map.width;
   layers_.height = map.height;
   layers_.channels = in.channels;
   layers_.pixel_area = map.pixel_area();
-  // 1.
-  gather_in_bands(map, in);
+  layers_.values.resize(size);
 
   const int threads =
       std::max(1, std::min(omp_get_max_threads(), static_cast<int>(in.count / 4096 + 1)));
-  partial_.resize(static_cast<std::size_t>(threads - 1));
+  thread_layers_.resize(static_cast<std::size_t>(threads));
+  for (ThreadLayers& mine : thread_layers_) {
+    if (mine.values.size() != size) mine.values.assign(size, 0.0f);  // zero: see step 4
+    mine.first_row = INT_MAX;
+    mine.last_row = -1;
+  }
+  // 1.
+  gather(map, in, threads);
+
+  const double pixel_area = map.pixel_area();
+  const std::size_t count = particles_.size();
+  const int channels = in.channels;
+  const bool one_channel = in.channel != nullptr;
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
-    std::vector<float>& mine = t == 0 ? layers_.values : partial_[static_cast<std::size_t>(t - 1)];
-    mine.resize(size);
-    std::fill(mine.begin(), mine.end(), 0.0f);
-    ThreadBuffers buffers;
-    const auto n = static_cast<std::ptrdiff_t>(in.count);
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
-      // 2. and 3.
-      const auto at = static_cast<std::size_t>(k);
-      splat_one(map, gaussian_,
-                {particles_[at].column, particles_[at].row, particles_[at].h_columns,
-                 particles_[at].h_rows},
-                &amounts_[at * in.channels], in.channels, buffers, mine.data());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    ThreadLayers& mine = thread_layers_[t];
+    float* out = mine.values.data();
+    Scratch scratch;
+    int first_row = INT_MAX, last_row = -1;
+    const std::size_t k0 = count * t / threads, k1 = count * (t + 1) / threads;
+    for (std::size_t k = k0; k < k1; ++k) {
+      // 2.
+      const PixelParticle& p = particles_[k];
+      const AxisSpan a = axis_span(p.column, p.h_columns, map.width);
+      const AxisSpan b = axis_span(p.row, p.h_rows, map.height);
+      if (a.misses() || b.misses()) continue;
+      const Weights wa =
+          axis_weights(a, p.column, p.h_columns, scratch.columns_small, scratch.columns_large);
+      const Weights wb = axis_weights(b, p.row, p.h_rows, scratch.rows_small, scratch.rows_large);
+      if (!(wa.sum > 0.0) || !(wb.sum > 0.0)) continue;
+      // 3.
+      first_row = std::min(first_row, b.first);
+      last_row = std::max(last_row, b.last);
+      const double scale = 1.0 / (wa.sum * wb.sum * pixel_area);
+      const int c_begin = one_channel ? channel_[k] : 0;
+      const int c_end = one_channel ? c_begin + 1 : channels;
+      const float* amount = &amounts_[one_channel ? k : k * channels];
+      for (int c = c_begin; c < c_end; ++c) {
+        const auto amount_c = static_cast<float>(amount[c - c_begin] * scale);
+        if (amount_c == 0.0f) continue;
+        deposit(a, wa, b, wb, amount_c, map.width, out + static_cast<std::size_t>(c) * plane);
+      }
     }
+    mine.first_row = first_row;
+    mine.last_row = last_row;
   }
-  // Summed in thread order: the same bytes for the same thread count.
-  float* dst = layers_.values.data();
-  for (int t = 1; t < threads; ++t) {
-    const float* src = partial_[static_cast<std::size_t>(t - 1)].data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < size; ++k) dst[k] += src[k];
-  }
+  // 4.
+  sum_thread_layers(channels);
   return layers_;
 }
 

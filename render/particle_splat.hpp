@@ -16,8 +16,9 @@
 // peak in the corners beyond r = 3h where Eq. 22 is zero. The normalisation cancels in w_k.
 #pragma once
 
-#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -27,30 +28,28 @@ namespace blast::render {
 
 inline constexpr double k_kernel_support = 3.0;  ///< in units of h, per axis
 
-/// The kernel's shape exp(-t^2) tabulated in t^2 on [0, 9] (no exponential per pixel),
-/// linearly interpolated: within 1e-6 of the exponential. The splat normalises each particle's
-/// weights, so this cannot change totals.
-class GaussianTable {
- public:
-  static constexpr int k_intervals = 4096;
-  GaussianTable() {
-    for (int k = 0; k <= k_intervals + 1; ++k) {
-      values_[k] = static_cast<float>(std::exp(-k * (k_support2 / k_intervals)));
-    }
-  }
-  /// exp(-t^2) for |t| < 3, else 0.
-  [[nodiscard]] float operator()(float t) const {
-    const float t2 = t * t;
-    if (!(t2 < static_cast<float>(k_support2))) return 0.0f;
-    const float x = t2 * static_cast<float>(k_intervals / k_support2);
-    const int k = static_cast<int>(x);
-    return values_[k] + (x - static_cast<float>(k)) * (values_[k + 1] - values_[k]);
-  }
-
- private:
-  static constexpr double k_support2 = k_kernel_support * k_kernel_support;
-  std::array<float, k_intervals + 2> values_{};
-};
+/// The kernel's shape exp(-t^2) for |t| < 3, else 0: exp2 of -t^2 log2(e) split into an
+/// integer power (built in the exponent bits) and a fraction in [-1/2, 1/2] (the Cephes exp2f
+/// polynomial), within 1e-6 of the exponential. Branch-free and table-free, so that a loop over
+/// a footprint vectorises. The splat normalises each particle's weights, so this cannot change
+/// totals.
+[[nodiscard]] inline float gaussian_shape(float t) {
+  constexpr float k_support2 = static_cast<float>(k_kernel_support * k_kernel_support);
+  const float t2 = t * t;
+  const float x = -(t2 < k_support2 ? t2 : k_support2) * 1.44269504088896341f;  // NaN: the cut
+  constexpr float k_round = 12582912.0f;  // 1.5 x 2^23: adding it rounds |x| < 2^22 to integers
+  const float n = (x + k_round) - k_round;
+  const float f = x - n;
+  float p = 1.535336188319500e-4f;
+  p = p * f + 1.339887440266574e-3f;
+  p = p * f + 9.618437357674640e-3f;
+  p = p * f + 5.550332471162809e-2f;
+  p = p * f + 2.402264791363012e-1f;
+  p = p * f + 6.931472028550421e-1f;
+  const float fraction = 1.0f + p * f;                                     // 2^f
+  const auto power = std::bit_cast<float>((static_cast<std::int32_t>(n) + 127) << 23);  // 2^n
+  return t2 < k_support2 ? fraction * power : 0.0f;
+}
 
 /// `channels` deposited fields over the pixels of a view, rows bottom-up.
 struct SplatLayers {
@@ -63,7 +62,9 @@ struct SplatLayers {
   }
 };
 
-/// Positions, smoothing lengths and amounts (amounts[k * channels + c]) of `count` particles.
+/// Positions, smoothing lengths and amounts of `count` particles: particle k deposits
+/// amounts[k * channels + c] into channel c, or, when `channel` is set, amounts[k] into channel
+/// channel[k] alone (one quantity per particle sorted into channels, as the SPH regions).
 struct SplatInput {
   std::size_t count = 0;
   const double* x = nullptr;
@@ -71,6 +72,7 @@ struct SplatInput {
   const double* h = nullptr;
   int channels = 1;
   std::span<const float> amounts;
+  const std::uint8_t* channel = nullptr;  ///< null: every particle has `channels` amounts
 };
 
 /// Splats in parallel (OpenMP): each thread owns a copy of the layers, which are summed in
@@ -83,18 +85,24 @@ class Splatter {
   const SplatLayers& splat(const PixelMapping& mapping, const SplatInput& input);
 
  private:
+  /// A particle in pixel units: centre and smoothing length along columns and rows.
   struct PixelParticle {
-    float column, row, h_columns, h_rows;  ///< centre and smoothing length in pixels
+    float column, row, h_columns, h_rows;
   };
-  void gather_in_bands(const PixelMapping& mapping, const SplatInput& input);
+  struct ThreadLayers {
+    std::vector<float> values;  ///< all zero between frames
+    int first_row = 0, last_row = -1;  ///< the rows this frame touched
+  };
+  void gather(const PixelMapping& mapping, const SplatInput& input, int threads);
+  void sum_thread_layers(int channels);
 
-  std::vector<int> band_of_;
-  std::vector<std::size_t> band_start_;
-  std::vector<PixelParticle> particles_;     ///< in band order
+  std::vector<std::size_t> counts_;          ///< [thread][band], then their start offsets
+  std::vector<int> band_of_;                 ///< per input particle; -1: misses the image
+  std::vector<PixelParticle> particles_;     ///< those that touch the image, in band order
   std::vector<float> amounts_;               ///< in band order
-  std::vector<std::vector<float>> partial_;  ///< per thread after the first
+  std::vector<std::uint8_t> channel_;        ///< in band order (with SplatInput::channel)
+  std::vector<ThreadLayers> thread_layers_;  ///< per thread
   SplatLayers layers_;
-  GaussianTable gaussian_;
 };
 
 /// One splat with a fresh Splatter (tests, one-off use).
