@@ -1,6 +1,7 @@
 // An 8-bit RGBA raster with top-down rows (as PNG stores them), and the few drawing operations
 // the frame decorations and the lineout plots need: filled rectangles and alpha blending.
-// The GL colour buffer is bottom-up; gl/field_pass flips it once when it reads the frame back.
+// The GL colour buffer is bottom-up; gl/field_pass draws upside down so that it reads back
+// top-down rows.
 #pragma once
 
 #include <cstdint>

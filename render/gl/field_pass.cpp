@@ -1,12 +1,13 @@
 // See field_pass.hpp. Notes from llvmpipe (../shared/reference/rendering-and-io-facts.md): a
 // core profile needs a bound vertex array even for attribute-less draws; single-channel
 // textures need GL_UNPACK_ALIGNMENT 1; textures without mipmaps must use a non-mipmap
-// minification filter or texelFetch reads zeros; the colour buffer is bottom-up.
+// minification filter or texelFetch reads zeros; the colour buffer is bottom-up. The pass draws
+// the picture upside down (framebuffer row r holds image row r, counted from the top), so that
+// glReadPixels writes the top-down Image directly: no flip, no second copy of the frame.
 #include "render/gl/field_pass.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "render/region_colours.hpp"
 
@@ -26,7 +27,8 @@ uniform sampler2D field_cells;     // unit 0: R32F [ny][nx]
 uniform usampler2D cell_regions;   // unit 1: R8UI [ny][nx]
 uniform sampler2D colour_table;    // unit 2: RGBA8 256 x 1
 uniform sampler2D particle_layer;  // unit 3: RGBA8 premultiplied, plot-sized
-uniform vec2 plot_origin;          // window coordinates of the plot's lower-left corner
+uniform vec2 plot_origin;          // the plot's lower-left corner, pixels from the image's bottom
+uniform float image_height;        // framebuffer row r shows image row r from the top
 uniform vec2 cell_scale;
 uniform vec2 cell_offset;
 uniform ivec2 cell_count;
@@ -41,7 +43,8 @@ uniform vec4 boundary_tint;
 out vec4 colour;
 
 void main() {
-  vec2 p = gl_FragCoord.xy - plot_origin;  // pixel centre, from the plot's corner
+  // Pixel centre, from the plot's lower-left corner (y up).
+  vec2 p = vec2(gl_FragCoord.x, image_height - gl_FragCoord.y) - plot_origin;
   ivec2 cell = ivec2(floor(p * cell_scale + cell_offset));
   vec3 rgb;
   if (any(lessThan(cell, ivec2(0))) || any(greaterThanEqual(cell, cell_count))) {
@@ -127,8 +130,10 @@ void FieldPass::draw(const FieldPassInput& in, Image& image) {
   gl.Viewport(0, 0, width, height);
   gl.ClearColor(in.background.r / 255.0f, in.background.g / 255.0f, in.background.b / 255.0f, 1.0f);
   gl.Clear(GL_COLOR_BUFFER_BIT);
-  const int plot_bottom = height - in.plot.y - in.plot.height;  // GL rows count from the bottom
-  gl.Viewport(in.plot.x, plot_bottom, in.plot.width, in.plot.height);
+  // Upside down: the plot's framebuffer rows are its image rows; the shader counts y up from
+  // the image's bottom.
+  const int plot_bottom = height - in.plot.y - in.plot.height;
+  gl.Viewport(in.plot.x, in.plot.y, in.plot.width, in.plot.height);
 
   const GLuint p = program_.id();
   gl.UseProgram(p);
@@ -138,6 +143,7 @@ void FieldPass::draw(const FieldPassInput& in, Image& image) {
   gl.Uniform1i(program_.uniform("particle_layer"), 3);
   gl.Uniform2f(program_.uniform("plot_origin"), static_cast<float>(in.plot.x),
                static_cast<float>(plot_bottom));
+  gl.Uniform1f(program_.uniform("image_height"), static_cast<float>(height));
   gl.Uniform2f(program_.uniform("cell_scale"), static_cast<float>(in.cell_scale_x),
                static_cast<float>(in.cell_scale_y));
   gl.Uniform2f(program_.uniform("cell_offset"), static_cast<float>(in.cell_offset_x),
@@ -158,17 +164,10 @@ void FieldPass::draw(const FieldPassInput& in, Image& image) {
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   check_gl(gl, "field pass draw");
 
-  readback_.resize(static_cast<std::size_t>(width) * height * 4);
-  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
-  check_gl(gl, "field pass read-back");
-
   if (image.width() != width || image.height() != height) image = Image(width, height);
-  const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height; ++y) {  // GL rows are bottom-up, PNG rows top-down
-    std::memcpy(image.data() + static_cast<std::size_t>(y) * row_bytes,
-                readback_.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes, row_bytes);
-  }
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+  check_gl(gl, "field pass read-back");
 }
 
 }  // namespace blast::render

@@ -1,7 +1,7 @@
 // The GL part of a frame: one full-viewport triangle whose fragment shader looks up the grid
 // cell under each pixel, maps its value through the colour table (linear or log10), tints SPH
 // boundary / active cells, and composites the premultiplied particle layer on top; then the
-// framebuffer is read back and flipped into a top-down Image.
+// framebuffer (drawn upside down, so that its rows are top-down) is read into the Image.
 #pragma once
 
 #include <cstdint>
@@ -52,7 +52,6 @@ class FieldPass {
   GlVertexArray vertex_array_;
   GlFramebuffer framebuffer_;
   GlTexture cells_, regions_, colour_table_, particles_;
-  std::vector<std::uint8_t> readback_;
 };
 
 }  // namespace blast::render
