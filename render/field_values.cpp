@@ -55,16 +55,21 @@ void grid_field_values(const GridView& grid, const IdealGas& gas, RenderField fi
                        std::vector<float>& out) {
   const GridGeometry& g = *grid.geometry;
   out.resize(static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny));
+  if (field == RenderField::density) {
+    // A copy, bound by memory: one thread does it in about 0.5 ms for 1024^2 cells, while
+    // waking a second one cost 5-20 ms on a loaded 2-core machine.
+    for (int j = 0; j < g.ny; ++j) {
+      const double* rho = grid.conserved->density.data() + g.index(0, j);
+      float* row = out.data() + static_cast<std::size_t>(j) * g.nx;
+      for (int i = 0; i < g.nx; ++i) row[i] = static_cast<float>(rho[i]);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < g.ny; ++j) {
     float* row = out.data() + static_cast<std::size_t>(j) * g.nx;
-    if (field == RenderField::density) {
-      const double* rho = grid.conserved->density.data() + g.index(0, j);
-      for (int i = 0; i < g.nx; ++i) row[i] = static_cast<float>(rho[i]);
-    } else {
-      for (int i = 0; i < g.nx; ++i) {
-        row[i] = static_cast<float>(grid_cell_value(grid, gas, field, i, j));
-      }
+    for (int i = 0; i < g.nx; ++i) {
+      row[i] = static_cast<float>(grid_cell_value(grid, gas, field, i, j));
     }
   }
 }

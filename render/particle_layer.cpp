@@ -121,7 +121,10 @@ void ParticleLayer::draw_splats(const PixelMapping& map, const ParticleView& p,
   for (std::ptrdiff_t k = 0; k < pixels; ++k) {
     float coverage = first[k];
     if (by_region) coverage += first[plane + k] + first[2 * plane + k];
-    if (!(coverage > 0.0f)) continue;
+    if (!(coverage > 0.0f)) {
+      std::memset(&layer[static_cast<std::size_t>(k) * 4], 0, 4);  // (the layer is not cleared)
+      continue;
+    }
     Rgba c;
     if (by_region) {
       float r = 0, g = 0, b = 0;
@@ -146,7 +149,10 @@ const std::vector<std::uint8_t>& ParticleLayer::draw(const PixelMapping& map,
                                                      const ParticleStyle& style,
                                                      const RemovedParticles& removed) {
   rgba_.resize(static_cast<std::size_t>(map.width) * map.height * 4);
-  std::fill(rgba_.begin(), rgba_.end(), std::uint8_t{0});
+  // Splats write every pixel of the layer; points and no particles start from a clear one.
+  if (style.colouring == ParticleColouring::none || style.mode == ParticleMode::points) {
+    std::fill(rgba_.begin(), rgba_.end(), std::uint8_t{0});
+  }
   if (style.colouring == ParticleColouring::none) return rgba_;
   if (style.mode == ParticleMode::points) {
     draw_points(map, particles, style);
