@@ -3,24 +3,24 @@
 //      dropped, the others gathered in bands of rows (a stable counting sort, in parallel), so that
 //      consecutive particles touch neighbouring pixels and their data is read in order,
 //      whatever order the simulation keeps them in (a random order costs several cache misses
-//      per particle: 4x slower for 1M particles), and each thread's particles cover one strip
-//      of rows;
+//      per particle: 4x slower for 1M particles);
 //   2. per particle, the 1D Gaussian weights of the columns and of the rows of its support and
 //      their sums (the kernel is a product, so this is O(width + height), not O(width x height));
 //      supports of up to k_lanes pixels per axis (the usual case: h of a pixel or less) in
 //      fixed-size arrays, branch-free;
-//   3. a_k a_i b_j / (sum_i a_i sum_j b_j A_pixel) into the pixels of the support that are in
-//      the image, in the thread's own layers. Along an axis where the support holds no pixel
-//      centre (h much smaller than a pixel), the whole weight goes to the pixel that holds the
-//      particle;
-//   4. the threads' layers summed in thread order over the rows each touched, which are zeroed
-//      again for the next frame (so no thread clears a whole image per frame).
+//   3. the bands grouped in strips of rows taller than twice the particles' reach: all even
+//      strips in parallel, then all odd ones, so that no two threads ever write one pixel and
+//      every pixel sums its particles in one order, whatever the thread count (the same bytes
+//      every time, without per-thread copies of the layers); the few particles that reach
+//      further than a strip allows are splatted alone at the end;
+//   4. a_k a_i b_j / (sum_i a_i sum_j b_j A_pixel) into the pixels of the support that are in
+//      the image. Along an axis where the support holds no pixel centre (h much smaller than a
+//      pixel), the whole weight goes to the pixel that holds the particle.
 #include "render/particle_splat.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -173,8 +173,10 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
   particles_.resize(in.count);
   amounts_.resize(in.count * per_particle);
   channel_.resize(in.channel ? in.count : 0);
+  band_start_.assign(static_cast<std::size_t>(bands) + 1, 0);
   std::size_t total = 0;
-#pragma omp parallel num_threads(threads)
+  float max_reach = 0.0f;
+#pragma omp parallel num_threads(threads) reduction(max : max_reach)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t k0 = in.count * t / threads, k1 = in.count * (t + 1) / threads;
@@ -189,7 +191,10 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
                         p.row + reach_r > -1.0f && p.row - reach_r < height + 1.0f;
       band_of_[k] = near ? static_cast<int>(std::clamp(p.row, 0.0f, height - 1.0f)) / k_band_rows
                          : -1;
-      if (near) ++mine[band_of_[k]];
+      if (near) {
+        ++mine[band_of_[k]];
+        max_reach = std::max(max_reach, reach_r);
+      }
     }
 #pragma omp barrier
 #pragma omp single
@@ -197,6 +202,7 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
       // Band by band, thread by thread: the input order within a band (a stable sort).
       std::size_t offset = 0;
       for (int band = 0; band < bands; ++band) {
+        band_start_[band] = offset;
         for (int u = 0; u < threads; ++u) {
           std::size_t& c = counts_[static_cast<std::size_t>(u) * bands + band];
           const std::size_t n = c;
@@ -205,6 +211,7 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
         }
       }
       total = offset;
+      band_start_[bands] = offset;
     }
     for (std::size_t k = k0; k < k1; ++k) {
       if (band_of_[k] < 0) continue;
@@ -215,30 +222,7 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
     }
   }
   particles_.resize(total);
-}
-
-void Splatter::sum_thread_layers(int channels) {
-  const auto rows = static_cast<std::ptrdiff_t>(channels) * layers_.height;
-  const auto width = static_cast<std::size_t>(layers_.width);
-  const int height = layers_.height;
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t r = 0; r < rows; ++r) {
-    const int j = static_cast<int>(r % height);
-    float* dst = layers_.values.data() + static_cast<std::size_t>(r) * width;
-    bool written = false;
-    for (ThreadLayers& mine : thread_layers_) {  // in thread order: the same bytes every time
-      if (j < mine.first_row || j > mine.last_row) continue;
-      float* src = mine.values.data() + static_cast<std::size_t>(r) * width;
-      if (written) {
-        for (std::size_t i = 0; i < width; ++i) dst[i] += src[i];
-      } else {
-        std::memcpy(dst, src, width * sizeof(float));
-        written = true;
-      }
-      std::memset(src, 0, width * sizeof(float));
-    }
-    if (!written) std::memset(dst, 0, width * sizeof(float));
-  }
+  max_reach_rows_ = max_reach;
 }
 
 const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in) {
@@ -264,55 +248,87 @@ const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in
 
   const int threads =
       std::max(1, std::min(omp_get_max_threads(), static_cast<int>(in.count / 4096 + 1)));
-  thread_layers_.resize(static_cast<std::size_t>(threads));
-  for (ThreadLayers& mine : thread_layers_) {
-    if (mine.values.size() != size) mine.values.assign(size, 0.0f);  // zero: see step 4
-    mine.first_row = INT_MAX;
-    mine.last_row = -1;
-  }
   // 1.
   gather(map, in, threads);
 
+  // 3. The strips: whole bands, taller than twice the reach of the particles (at least 4 bands),
+  // but at least 8 strips (4 a phase); particles that reach further wait for the end. Nothing
+  // here depends on the thread count, so neither do the bytes.
+  const int bands = (map.height + k_band_rows - 1) / k_band_rows;
+  const float wanted_rows = 2.0f * max_reach_rows_ + 4.0f;  // inf or huge: capped below
+  int strip_bands = wanted_rows < static_cast<float>(map.height)
+                        ? std::max(4, static_cast<int>(std::ceil(wanted_rows / k_band_rows)))
+                        : bands;
+  strip_bands = std::max(1, std::min(strip_bands, bands / 8));
+  const int strips = (bands + strip_bands - 1) / strip_bands;
+  // Rows a strip's particle may reach without touching the next strip but one.
+  const float parallel_reach = 0.5f * static_cast<float>(strip_bands * k_band_rows) - 1.0f;
+
   const double pixel_area = map.pixel_area();
-  const std::size_t count = particles_.size();
   const int channels = in.channels;
   const bool one_channel = in.channel != nullptr;
-#pragma omp parallel num_threads(threads)
+  float* const out = layers_.values.data();
+  auto splat_one = [&](std::size_t k, Scratch& scratch) {
+    // 2.
+    const PixelParticle& p = particles_[k];
+    const AxisSpan a = axis_span(p.column, p.h_columns, map.width);
+    const AxisSpan b = axis_span(p.row, p.h_rows, map.height);
+    if (a.misses() || b.misses()) return;
+    const Weights wa =
+        axis_weights(a, p.column, p.h_columns, scratch.columns_small, scratch.columns_large);
+    const Weights wb = axis_weights(b, p.row, p.h_rows, scratch.rows_small, scratch.rows_large);
+    if (!(wa.sum > 0.0) || !(wb.sum > 0.0)) return;
+    // 4.
+    const double scale = 1.0 / (wa.sum * wb.sum * pixel_area);
+    const int c_begin = one_channel ? channel_[k] : 0;
+    const int c_end = one_channel ? c_begin + 1 : channels;
+    const float* amount = &amounts_[one_channel ? k : k * channels];
+    for (int c = c_begin; c < c_end; ++c) {
+      const auto amount_c = static_cast<float>(amount[c - c_begin] * scale);
+      if (amount_c == 0.0f) continue;
+      deposit(a, wa, b, wb, amount_c, map.width, out + static_cast<std::size_t>(c) * plane);
+    }
+  };
+  auto far_reaching = [&](std::size_t k) {
+    return !(static_cast<float>(k_kernel_support) * particles_[k].h_rows < parallel_reach);
+  };
+
+  bool any_far = false;
+  const auto rows = static_cast<std::ptrdiff_t>(channels) * map.height;
+#pragma omp parallel num_threads(threads) reduction(|| : any_far)
   {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    ThreadLayers& mine = thread_layers_[t];
-    float* out = mine.values.data();
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t r = 0; r < rows; ++r) {
+      std::memset(out + static_cast<std::size_t>(r) * map.width, 0, map.width * sizeof(float));
+    }
     Scratch scratch;
-    int first_row = INT_MAX, last_row = -1;
-    const std::size_t k0 = count * t / threads, k1 = count * (t + 1) / threads;
-    for (std::size_t k = k0; k < k1; ++k) {
-      // 2.
-      const PixelParticle& p = particles_[k];
-      const AxisSpan a = axis_span(p.column, p.h_columns, map.width);
-      const AxisSpan b = axis_span(p.row, p.h_rows, map.height);
-      if (a.misses() || b.misses()) continue;
-      const Weights wa =
-          axis_weights(a, p.column, p.h_columns, scratch.columns_small, scratch.columns_large);
-      const Weights wb = axis_weights(b, p.row, p.h_rows, scratch.rows_small, scratch.rows_large);
-      if (!(wa.sum > 0.0) || !(wb.sum > 0.0)) continue;
-      // 3.
-      first_row = std::min(first_row, b.first);
-      last_row = std::max(last_row, b.last);
-      const double scale = 1.0 / (wa.sum * wb.sum * pixel_area);
-      const int c_begin = one_channel ? channel_[k] : 0;
-      const int c_end = one_channel ? c_begin + 1 : channels;
-      const float* amount = &amounts_[one_channel ? k : k * channels];
-      for (int c = c_begin; c < c_end; ++c) {
-        const auto amount_c = static_cast<float>(amount[c - c_begin] * scale);
-        if (amount_c == 0.0f) continue;
-        deposit(a, wa, b, wb, amount_c, map.width, out + static_cast<std::size_t>(c) * plane);
+    for (int phase = 0; phase < 2; ++phase) {
+      // Strips of one parity touch disjoint rows: any thread may take any of them (dynamic:
+      // a thread the machine holds up does not hold up the frame), and each pixel still sums
+      // its particles in one order. The implied barrier ends the phase.
+      const int count = (strips - phase + 1) / 2;
+#pragma omp for schedule(dynamic, 1)
+      for (int q = 0; q < count; ++q) {
+        const int strip = phase + 2 * q;
+        const std::size_t k0 = band_start_[static_cast<std::size_t>(strip) * strip_bands];
+        const std::size_t k1 =
+            band_start_[static_cast<std::size_t>(std::min(bands, (strip + 1) * strip_bands))];
+        for (std::size_t k = k0; k < k1; ++k) {
+          if (far_reaching(k)) {
+            any_far = true;
+            continue;
+          }
+          splat_one(k, scratch);
+        }
       }
     }
-    mine.first_row = first_row;
-    mine.last_row = last_row;
   }
-  // 4.
-  sum_thread_layers(channels);
+  if (any_far) {
+    Scratch scratch;
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+      if (far_reaching(k)) splat_one(k, scratch);
+    }
+  }
   return layers_;
 }
 

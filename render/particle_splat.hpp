@@ -75,10 +75,10 @@ struct SplatInput {
   const std::uint8_t* channel = nullptr;  ///< null: every particle has `channels` amounts
 };
 
-/// Splats in parallel (OpenMP): each thread owns a copy of the layers, which are summed in
-/// thread order afterwards, so that the result is the same for the same thread count. Keeps its
-/// buffers from frame to frame: a frame's tens of megabytes are not allocated (and page-faulted
-/// in) again every time.
+/// Splats in parallel (OpenMP) over strips of rows, even strips at once and then odd ones (see
+/// particle_splat.cpp): every pixel sums its particles in one order, so the result is the same
+/// bytes whatever the thread count. Keeps its buffers from frame to frame: a frame's tens of
+/// megabytes are not allocated (and page-faulted in) again every time.
 class Splatter {
  public:
   /// The layers stay valid until the next call.
@@ -89,19 +89,15 @@ class Splatter {
   struct PixelParticle {
     float column, row, h_columns, h_rows;
   };
-  struct ThreadLayers {
-    std::vector<float> values;  ///< all zero between frames
-    int first_row = 0, last_row = -1;  ///< the rows this frame touched
-  };
   void gather(const PixelMapping& mapping, const SplatInput& input, int threads);
-  void sum_thread_layers(int channels);
 
-  std::vector<std::size_t> counts_;          ///< [thread][band], then their start offsets
-  std::vector<int> band_of_;                 ///< per input particle; -1: misses the image
-  std::vector<PixelParticle> particles_;     ///< those that touch the image, in band order
-  std::vector<float> amounts_;               ///< in band order
-  std::vector<std::uint8_t> channel_;        ///< in band order (with SplatInput::channel)
-  std::vector<ThreadLayers> thread_layers_;  ///< per thread
+  std::vector<std::size_t> counts_;       ///< [thread][band], then their start offsets
+  std::vector<int> band_of_;              ///< per input particle; -1: far from the image
+  std::vector<std::size_t> band_start_;   ///< first particle of each band, and the end
+  std::vector<PixelParticle> particles_;  ///< those near the image, in band order
+  std::vector<float> amounts_;            ///< in band order
+  std::vector<std::uint8_t> channel_;     ///< in band order (with SplatInput::channel)
+  float max_reach_rows_ = 0.0f;           ///< of the particles near the image, in rows
   SplatLayers layers_;
 };
 

@@ -3,6 +3,8 @@
 // much smaller than a pixel (sarracen #49, py-sphviewer #16, yt #2571); a particle lands on the
 // pixel under it; the Shepard sum of a particle lattice is 1 inside; and points mode puts a
 // particle on its pixel with its region colour.
+#include <omp.h>
+
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -50,6 +52,27 @@ TEST_CASE("splatted mass does not depend on the image resolution", "[render]") {
     const SplatLayers s = splat_mass(p, {view, w, h});
     CHECK(layer_total(s, 0) == Approx(total).epsilon(2e-5));
   }
+}
+
+TEST_CASE("splatting gives the same bytes on one thread and on several", "[render]") {
+  // Enough particles for several threads, some reaching further than a strip of rows allows
+  // (they are splatted after the strips), some partly outside the view.
+  TestParticles p;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> position(-0.05, 1.05), mass(0.5, 2.0);
+  std::uniform_real_distribution<double> log_h(std::log(1e-4), std::log(0.02));
+  for (int k = 0; k < 40000; ++k) {
+    p.add(position(random), position(random), mass(random), 1.0, std::exp(log_h(random)));
+  }
+  p.h[17] = 0.3;  // reaches over much of the image
+  const PixelMapping map{{0.0, 1.0, 0.0, 1.0}, 300, 256};
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const SplatLayers one = splat_mass(p, map);
+  omp_set_num_threads(std::max(2, threads));
+  const SplatLayers several = splat_mass(p, map);
+  omp_set_num_threads(threads);
+  CHECK(one.values == several.values);
 }
 
 TEST_CASE("a particle splats onto the pixels around it, symmetrically", "[render]") {
