@@ -6,8 +6,8 @@
 //      per particle: 4x slower for 1M particles);
 //   2. per particle, the 1D Gaussian weights of the columns and of the rows of its support and
 //      their sums (the kernel is a product, so this is O(width + height), not O(width x height));
-//      supports of up to k_lanes pixels per axis (the usual case: h of a pixel or less) in
-//      fixed-size arrays, branch-free;
+//      supports of up to 4 or 8 pixels per axis (the usual case: h of a pixel or less) in
+//      fixed-size arrays, branch-free, and added to the image a whole vector a row;
 //   3. the bands grouped in strips of rows taller than twice the particles' reach: all even
 //      strips in parallel, then all odd ones, so that no two threads ever write one pixel and
 //      every pixel sums its particles in one order, whatever the thread count (the same bytes
@@ -102,6 +102,17 @@ struct Weights {
   }
   const float inv_h = 1.0f / h;
   const float base = static_cast<float>(s.start) + 0.5f - centre;
+  if (s.count <= k_lanes / 2) {
+    // The usual case (h below about 2/3 of a pixel): half the lanes.
+#pragma omp simd
+    for (int k = 0; k < k_lanes / 2; ++k) {
+      const float w = gaussian_shape((base + static_cast<float>(k)) * inv_h);
+      small[k] = k < s.count ? w : 0.0f;
+    }
+    for (int k = k_lanes / 2; k < k_lanes; ++k) small[k] = 0.0f;
+    const float sum = (small[0] + small[1]) + (small[2] + small[3]);
+    return {small, sum};
+  }
   if (s.count <= k_lanes) {
     // All lanes, those past the support zeroed: no branch and no reduction in the loop, so
     // that it vectorises; then a fixed-order sum.
@@ -132,6 +143,15 @@ struct Weights {
 [[gnu::always_inline]] inline void deposit(const AxisSpan& a, const Weights& wa, const AxisSpan& b,
                                            const Weights& wb, float amount, int width,
                                            float* layer) {
+  if (a.count <= k_lanes / 2 && a.start >= 0 && a.start + k_lanes / 2 <= width) {
+    float* at = layer + a.start;
+    for (int j = b.first; j <= b.last; ++j) {
+      const float row_amount = amount * wb.start[j - b.start];
+      float* dst = at + static_cast<std::size_t>(j) * width;
+      for (int i = 0; i < k_lanes / 2; ++i) dst[i] += row_amount * wa.start[i];
+    }
+    return;
+  }
   if (a.count <= k_lanes && a.start >= 0 && a.start + k_lanes <= width) {
     // The lanes lie inside the rows: add all of them (zero past the support), one vector a row.
     float* at = layer + a.start;
