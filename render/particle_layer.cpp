@@ -37,7 +37,8 @@ std::uint8_t to_byte(float v) {
 
 /// Premultiplied RGBA of colour c at opacity alpha.
 std::array<std::uint8_t, 4> premultiplied(Rgba c, float alpha) {
-  return {to_byte(c.r * alpha), to_byte(c.g * alpha), to_byte(c.b * alpha), to_byte(255.0f * alpha)};
+  return {to_byte(c.r * alpha), to_byte(c.g * alpha), to_byte(c.b * alpha),
+          to_byte(255.0f * alpha)};
 }
 
 void put(std::vector<std::uint8_t>& layer, int width, int height, int i, int j,

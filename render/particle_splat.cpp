@@ -131,8 +131,8 @@ struct Weights {
   }
   if (s.integral) {
     // Only the pixels in the image were weighed; the sum over the support is the integral.
-    return {large.data(), static_cast<double>(h) * std::sqrt(std::numbers::pi) *
-                              std::erf(k_kernel_support)};
+    return {large.data(),
+            static_cast<double>(h) * std::sqrt(std::numbers::pi) * std::erf(k_kernel_support)};
   }
   double sum = 0.0;
   for (int k = 0; k < s.count; ++k) sum += large[k];
@@ -209,8 +209,8 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
       const float reach_r = static_cast<float>(k_kernel_support) * std::max(p.h_rows, 0.0f);
       const bool near = p.column + reach_c > -1.0f && p.column - reach_c < width + 1.0f &&
                         p.row + reach_r > -1.0f && p.row - reach_r < height + 1.0f;
-      band_of_[k] = near ? static_cast<int>(std::clamp(p.row, 0.0f, height - 1.0f)) / k_band_rows
-                         : -1;
+      band_of_[k] =
+          near ? static_cast<int>(std::clamp(p.row, 0.0f, height - 1.0f)) / k_band_rows : -1;
       if (near) {
         ++mine[band_of_[k]];
         max_reach = std::max(max_reach, reach_r);
@@ -248,9 +248,8 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
 const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in) {
   const std::size_t per_particle = in.channel ? 1 : static_cast<std::size_t>(in.channels);
   if (in.amounts.size() != in.count * per_particle) {
-    throw std::invalid_argument(in.channel
-                                    ? "splat: amounts must hold one value per particle"
-                                    : "splat: amounts must hold count x channels values");
+    throw std::invalid_argument(in.channel ? "splat: amounts must hold one value per particle"
+                                           : "splat: amounts must hold count x channels values");
   }
   if (in.channels < 1) throw std::invalid_argument("splat: at least one channel");
   if (in.channel) {

@@ -46,7 +46,7 @@ inline constexpr double k_kernel_support = 3.0;  ///< in units of h, per axis
   p = p * f + 5.550332471162809e-2f;
   p = p * f + 2.402264791363012e-1f;
   p = p * f + 6.931472028550421e-1f;
-  const float fraction = 1.0f + p * f;                                     // 2^f
+  const float fraction = 1.0f + p * f;                                                  // 2^f
   const auto power = std::bit_cast<float>((static_cast<std::int32_t>(n) + 127) << 23);  // 2^n
   return t2 < k_support2 ? fraction * power : 0.0f;
 }

@@ -102,7 +102,8 @@ void frame_benchmark(benchmark::State& bench, ParticleColouring colouring, Parti
     add(sum.cpu, frame->timings.cpu);
   }
   // Means over the iterations, in ms: wall, and CPU of the whole process (all threads).
-  const double per = 1e3 / static_cast<double>(std::max<benchmark::IterationCount>(1, bench.iterations()));
+  const double per =
+      1e3 / static_cast<double>(std::max<benchmark::IterationCount>(1, bench.iterations()));
   bench.counters["field_ms"] = per * sum.wall.field;
   bench.counters["particles_ms"] = per * sum.wall.particles;
   bench.counters["gl_ms"] = per * sum.wall.gl;
@@ -144,11 +145,25 @@ void BM_PngEncode(benchmark::State& bench) {
   bench.counters["bytes"] = static_cast<double>(bytes);
 }
 
-BENCHMARK(BM_Frame1M_SplatRegion)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
-BENCHMARK(BM_Frame1M_SplatField)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_Frame1M_SplatRegion)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Frame1M_SplatField)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 BENCHMARK(BM_Frame1M_Points)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
-BENCHMARK(BM_FrameNoParticles)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
-BENCHMARK(BM_PngEncode)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_FrameNoParticles)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_PngEncode)
+    ->Arg(1)
+    ->Arg(6)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 
