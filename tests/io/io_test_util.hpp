@@ -2,6 +2,8 @@
 // outputs, running it with the state writer, and bitwise comparison of saved states.
 #pragma once
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <filesystem>
@@ -21,8 +23,10 @@ namespace blast::test {
 namespace fs = std::filesystem;
 
 /// An empty folder under the system's temporary folder, named for the test.
+/// A fresh empty folder, named with the process id (tests side by side never share one).
 inline fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("blast-io-test-" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("blast-io-test-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

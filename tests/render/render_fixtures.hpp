@@ -1,6 +1,8 @@
 // Grids and particle sets built in code for the renderer tests: known values at known places.
 #pragma once
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -84,9 +86,11 @@ inline RenderControls plain_frame(int width, int height) {
   return c;
 }
 
-/// A fresh empty folder under the system's temporary folder.
+/// A fresh empty folder under the system's temporary folder, named with the process id so that
+/// tests running side by side (ctest -j, two build trees) never share one.
 inline std::filesystem::path fresh_folder(const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / ("blast-render-test-" + name);
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("blast-render-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(path);
   std::filesystem::create_directories(path);
   return path;
