@@ -199,6 +199,28 @@ void add_viscosity_row(const FaceFluxRow& flux_row, const double* corner_a, cons
   }
 }
 
+void primitive_row(const AxisConserved& cells_row, const IdealGas& gas, int begin, int end,
+                   const PrimitiveRows& out_row, const PrimitiveRows& copy_row) {
+  const AxisConserved u = cells_row;  // local copies of the views
+  const PrimitiveRows out = out_row, copy = copy_row;
+  const IdealGas eos = gas;
+#pragma omp simd
+  for (int i = begin; i < end; ++i) {
+    const Primitive q = eos.to_primitive(
+        {u.density[i], u.normal_momentum[i], u.tangential_momentum[i], u.energy[i]});
+    out.density[i] = copy.density[i] = q.density;
+    out.velocity_x[i] = copy.velocity_x[i] = q.velocity_x;
+    out.velocity_y[i] = copy.velocity_y[i] = q.velocity_y;
+    out.pressure[i] = copy.pressure[i] = q.pressure;
+  }
+}
+
+void sound_speed_row(const double* density, const double* pressure, double gamma, int begin,
+                     int end, double* out) {
+#pragma omp simd
+  for (int i = begin; i < end; ++i) out[i] = cell_sound_speed(density[i], pressure[i], gamma);
+}
+
 void update_row(const AxisConserved& old_row, const ConservedRow& updated_row,
                 const FaceFluxRow& flux_x_row, const FaceFluxRow& flux_y_below_row,
                 const FaceFluxRow& flux_y_above_row, double dt_dx, double dt_dy, int begin,
@@ -230,8 +252,8 @@ void update_row(const AxisConserved& old_row, const ConservedRow& updated_row,
 
 namespace {
 
-constexpr int kRowsPerTile =
-    3 + 1 + 1 + 4 + 3 * 4 + 2 * 4 + 2 * 4 + 2 * 4 + 4 + 2 * 4 + 2 * 4 + 2 * 4 + 4 + 2 + 2 * 4;
+constexpr int kRowsPerTile = 2 * TileRows::kCellSlots * 4 + 1 + 3 + 1 + 1 + 4 + 3 * 4 + 2 * 4 +
+                             2 * 4 + 2 * 4 + 4 + 2 * 4 + 2 * 4 + 2 * 4 + 4 + 2 + 2 * 4;
 
 /// Doubles per row: the cells plus ghosts on each side, rounded up to a cache line.
 std::size_t row_length(int width, int ghost) {
@@ -252,6 +274,14 @@ TileRows::TileRows(std::vector<double>& storage, int width, int ghost) {
   auto take_primitive = [&]() { return PrimitiveRows{take(), take(), take(), take()}; };
   auto take_states = [&]() { return FaceStateRow{take(), take(), take(), take()}; };
   auto take_fluxes = [&]() { return FaceFluxRow{take(), take(), take(), take()}; };
+  // The cell slots: 2 * kCellSlots consecutive rows per variable.
+  double** cell_fields[4] = {&cells.density, &cells.velocity_x, &cells.velocity_y, &cells.pressure};
+  for (double** field : cell_fields) {
+    *field = take();
+    for (int k = 1; k < 2 * kCellSlots; ++k) take();
+  }
+  cell_stride = static_cast<std::ptrdiff_t>(length);
+  sound_speed = take();
   for (double*& r : flattening_y) r = take();
   flattening_x = take();
   flattening = take();

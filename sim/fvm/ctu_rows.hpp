@@ -8,6 +8,8 @@
 // floating-point operations and an x <-> y mirrored flow gives bit-identical results.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -17,6 +19,12 @@
 #include "fvm/riemann_rows.hpp"
 
 namespace blast::ctu {
+
+/// Step 3, one cell: c = sqrt(gamma max(p, 0) / rho), as CtuSolver::update_primitives has it.
+[[nodiscard]] BLAST_VECTOR_INLINE double cell_sound_speed(double density, double pressure,
+                                                          double gamma) {
+  return std::sqrt(gamma * std::max(pressure, 0.0) / density);
+}
 
 /// Cell primitives seen along one axis: velocities in the face frame, neighbours `offset` apart.
 struct AxisCells {
@@ -107,6 +115,15 @@ void add_viscosity_row(const FaceFluxRow& flux, const double* corner_a, const do
                        const AxisConserved& cells, std::ptrdiff_t offset, double viscosity,
                        double spacing, int begin, int end);
 
+/// Step 3 for a row of cells: (rho, u, v, p) of cells [begin, end) by IdealGas::to_primitive,
+/// written to both `out` and `copy` (the two slots of a row in TileRows::cells).
+void primitive_row(const AxisConserved& cells, const IdealGas& gas, int begin, int end,
+                   const PrimitiveRows& out, const PrimitiveRows& copy);
+
+/// Step 3, sound speeds: out[i] = cell_sound_speed(density[i], pressure[i]) on [begin, end).
+void sound_speed_row(const double* density, const double* pressure, double gamma, int begin,
+                     int end, double* out);
+
 /// Conserved variables of a row of cells, Cartesian.
 struct ConservedRow {
   double* density;
@@ -124,11 +141,20 @@ void update_row(const AxisConserved& old, const ConservedRow& updated, const Fac
 /// The rows a tile sweep keeps, carved out of one buffer per thread. Rings hold the last two or
 /// three rows of a stage; `ring2(r)` / `ring3(r)` pick row r's slot.
 struct TileRows {
-  double* flattening_y[3];             ///< xi_y, rows r - 1 .. r + 1
-  double* flattening_x;                ///< xi_x of row r
-  double* flattening;                  ///< xi of row r (all ones without flattening)
-  PrimitiveRows mc_x;                  ///< MC slopes along x of row r
-  PrimitiveRows mc_y[3];               ///< MC slopes along y, rows r - 1 .. r + 1
+  /// Primitives of the rows around row r, computed from the conserved state as the sweep goes
+  /// (rather than read from a grid-wide array made by a pass of their own). Sweeping row r
+  /// reads rows r - 1 .. r + 3, so kCellSlots rows are kept, in a ring; every row is stored
+  /// twice, in slots k and k + kCellSlots, so that any kCellSlots consecutive rows lie
+  /// `cell_stride` apart and the kernels reach neighbours along y by a fixed offset.
+  static constexpr int kCellSlots = 5;
+  PrimitiveRows cells;         ///< slot 0 of each variable; slot k is k * cell_stride further
+  std::ptrdiff_t cell_stride;  ///< doubles from one slot to the next
+  double* sound_speed;         ///< c of row r
+  double* flattening_y[3];     ///< xi_y, rows r - 1 .. r + 1
+  double* flattening_x;        ///< xi_x of row r
+  double* flattening;          ///< xi of row r (all ones without flattening)
+  PrimitiveRows mc_x;          ///< MC slopes along x of row r
+  PrimitiveRows mc_y[3];       ///< MC slopes along y, rows r - 1 .. r + 1
   FaceStateRow left_x[2], right_x[2];  ///< traced x-face states, rows r - 1, r
   FaceStateRow top[2];                 ///< traced left states of the y faces above rows r - 1, r
   FaceStateRow bottom;                 ///< traced right states of the y faces below row r
@@ -146,6 +172,11 @@ struct TileRows {
 
   static int ring2(int r) { return r & 1; }
   static int ring3(int r) { return ((r % 3) + 3) % 3; }
+  static int ring_cells(int r) { return ((r % kCellSlots) + kCellSlots) % kCellSlots; }
+  /// Offset from `cells` of row `row`'s slot in the window of rows first .. first + 4.
+  [[nodiscard]] std::ptrdiff_t cell_slot(int first, int row) const {
+    return (ring_cells(first) + (row - first)) * cell_stride;
+  }
 };
 
 }  // namespace blast::ctu

@@ -1,16 +1,20 @@
 // The unsplit CTU step; see ctu_solver.hpp. Step numbers refer to
 // ../shared/reference/fvm-scheme-notes.md, "One step".
 //
-// Organisation. Steps 1 and 3 (ghost cells, primitives) are one pass over the grid. Steps 4-10
-// then run on tiles: rectangles of up to 1024 columns by a strip of rows, shared out to the
-// threads dynamically. A tile is swept row by row, bottom to top; at row r it runs steps 4-6 for
-// row r, steps 7-9 for the y faces below row r and the x faces of row r - 1, and step 10 for row
-// r - 1. Each stage keeps only its last two or three rows (ctu::TileRows, 87 rows of the tile's
-// width), so that the traced states and fluxes stay in L2 instead of going through some 40
-// grid-sized arrays. The kernels are in ctu_rows.cpp, the row-wise Riemann solvers in
-// riemann_rows.cpp.
+// Organisation. Step 1 (ghost cells) is a pass over the grid's edges. Steps 3-10 then run on
+// tiles: rectangles of up to 1024 columns by a strip of rows, shared out to the threads
+// dynamically. A tile is swept row by row, bottom to top; at row r it runs step 3 for row r + 3,
+// steps 4-6 for row r, steps 7-9 for the y faces below row r and the x faces of row r - 1, and
+// step 10 for row r - 1. Each stage keeps only its last few rows (ctu::TileRows, 128 rows of the
+// tile's width), so that the primitives, traced states and fluxes stay in L2 instead of going
+// through some 40 grid-sized arrays. The primitives in particular are not read from
+// primitives_: a grid-wide pass that writes 5 arrays and a sweep that reads them back cost more
+// memory traffic than the division and square root per cell that the halo rows of a tile
+// (4 below, 3 above) compute twice. The kernels are in ctu_rows.cpp, the row-wise Riemann
+// solvers in riemann_rows.cpp.
 //
 // Index ranges of a tile, in its local columns [0, w) and rows [j0, j1) (ng >= 4 ghost cells):
+//   primitives                  columns [-4, w + 3], rows [j0 - 4, j1 + 3]
 //   x flattening, x MC slopes   columns [-2, w + 1]       (p at +-2, MC4 needs MC at +-1)
 //   y flattening, y MC slopes   rows [j0 - 2, j1 + 1]
 //   xi, slopes, tracing         columns [-1, w], rows [j0 - 1, j1]
@@ -22,6 +26,9 @@
 // computed by both tiles that share them, the same way. Step 10 reads conserved_ (the viscous
 // fluxes need U on both sides of a face) and writes updated_, so no tile writes what another
 // reads; the two are swapped at the end.
+//
+// advance() leaves primitives_ as they were: the run loop calls update_primitives() for the
+// time step (and the hybrid for its flags), so the grid-wide pass is made once per step.
 #include "fvm/ctu_solver.hpp"
 
 #include <omp.h>
@@ -93,7 +100,7 @@ CtuSolver::CtuSolver(const GridGeometry& geometry, const BoundarySet& boundaries
 }
 
 std::size_t CtuSolver::memory_bytes(const GridGeometry& geometry, const FvmParams&) {
-  // conserved 4, updated 4, primitives 5; the rows of one tile per thread
+  // conserved 4, updated 4, primitives 5 (for the time step); the rows of one tile per thread
   const std::size_t arrays = 4 + 4 + 5;
   const std::size_t rows =
       ctu::TileRows::storage_size(tile_columns(geometry), geometry.ghost_cells);
@@ -125,7 +132,7 @@ void CtuSolver::update_primitives() {
       q.velocity_x[row + i] = velocity_x;
       q.velocity_y[row + i] = velocity_y;
       q.pressure[row + i] = pressure;
-      q.sound_speed[row + i] = std::sqrt(gamma * std::max(pressure, 0.0) / density[i]);
+      q.sound_speed[row + i] = ctu::cell_sound_speed(density[i], pressure, gamma);
     }
   }
 }
@@ -149,7 +156,7 @@ double CtuSolver::cfl_time_step() const {
 }
 
 void CtuSolver::advance(double dt) {
-  update_primitives();  // steps 1 and 3
+  fill_ghost_cells(geometry_, boundaries_, conserved_);  // step 1; step 3 is done by the tiles
   // Steps 4-10, tile by tile: tiles_x columns of tiles times `strips` rows of them.
   const GridGeometry& g = geometry_;
   const int threads = omp_get_max_threads();
@@ -183,9 +190,9 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
                            std::int64_t& traced_fallbacks, std::int64_t& corrected_fallbacks) {
   using ctu::TileRows;
   const GridGeometry& g = geometry_;
-  const PrimitiveFields& q = primitives_;
   const ConservedFields& u = conserved_;
-  const std::ptrdiff_t sy = g.stride();
+  const std::ptrdiff_t sy = g.stride();        // rows of the grid's fields
+  const std::ptrdiff_t cy = rows.cell_stride;  // rows of the tile's cell primitives
   const int w = tile.i_end - tile.i_begin, j0 = tile.j_begin, j1 = tile.j_end;
   const double gamma = gas_.gamma;
   const FluxRowFunction riemann = flux_row_function(params_.riemann);
@@ -197,18 +204,22 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
   // Row r of a grid field from the tile's first column: [i] is cell (i_begin + i, r).
   auto at = [&](const CellField& f, int r) { return f.data() + g.index(tile.i_begin, r); };
   auto at_mut = [&](CellField& f, int r) { return f.data() + g.index(tile.i_begin, r); };
-  // The primitives along each axis in its face frame: x (rho, u, v, p), y (rho, v, u, p).
+  // Row r of the cell primitives, in the window of rows first .. first + 4 (rows r +- k are
+  // then k * cy away).
+  auto cells = [&](int first, int r) {
+    const std::ptrdiff_t k = rows.cell_slot(first, r);
+    return ctu::PrimitiveCells{rows.cells.density + k, rows.cells.velocity_x + k,
+                               rows.cells.velocity_y + k, rows.cells.pressure + k};
+  };
+  // The primitives of row r along each axis in its face frame: x (rho, u, v, p), y (rho, v, u,
+  // p), in the window of rows r - 1 .. r + 3.
   auto x_cells = [&](int r) {
-    return ctu::AxisCells{at(q.density, r),  at(q.velocity_x, r),  at(q.velocity_y, r),
-                          at(q.pressure, r), at(q.sound_speed, r), 1};
+    const ctu::PrimitiveCells c = cells(r - 1, r);
+    return ctu::AxisCells{c.density, c.velocity_x, c.velocity_y, c.pressure, rows.sound_speed, 1};
   };
   auto y_cells = [&](int r) {
-    return ctu::AxisCells{at(q.density, r),  at(q.velocity_y, r),  at(q.velocity_x, r),
-                          at(q.pressure, r), at(q.sound_speed, r), sy};
-  };
-  auto cells = [&](int r) {
-    return ctu::PrimitiveCells{at(q.density, r), at(q.velocity_x, r), at(q.velocity_y, r),
-                               at(q.pressure, r)};
+    const ctu::PrimitiveCells c = cells(r - 1, r);
+    return ctu::AxisCells{c.density, c.velocity_y, c.velocity_x, c.pressure, rows.sound_speed, cy};
   };
   auto x_conserved = [&](int r) {
     return ctu::AxisConserved{at(u.density, r), at(u.momentum_x, r), at(u.momentum_y, r),
@@ -217,6 +228,17 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
   auto y_conserved = [&](int r) {
     return ctu::AxisConserved{at(u.density, r), at(u.momentum_y, r), at(u.momentum_x, r),
                               at(u.energy, r)};
+  };
+  // Step 3 for row r of the tile: its primitives into both of its slots. Columns [-4, w + 4):
+  // the x flattening of columns -2 and w + 1 reads the pressure two cells further out.
+  auto compute_cells = [&](int r) {
+    const std::ptrdiff_t slot = TileRows::ring_cells(r) * cy;
+    const std::ptrdiff_t copy = slot + TileRows::kCellSlots * cy;
+    const ctu::PrimitiveRows& c = rows.cells;
+    ctu::primitive_row(
+        x_conserved(r), gas_, -4, w + 4,
+        {c.density + slot, c.velocity_x + slot, c.velocity_y + slot, c.pressure + slot},
+        {c.density + copy, c.velocity_x + copy, c.velocity_y + copy, c.pressure + copy});
   };
 
   // Fallbacks are counted once per face state, as if the grid were swept whole: a tile counts
@@ -228,28 +250,34 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
     return (r >= j0 && r < j1) || (r == -1 && j0 == 0) || (r == g.ny && j1 == g.ny);
   };
 
-  // Step 4a along y and the MC slopes along y (for the fourth-order limiter) of row r.
+  // Step 4a along y and the MC slopes along y (for the fourth-order limiter) of row r, which
+  // read rows r - 2 .. r + 2.
   auto prepare_row_along_y = [&](int r) {
+    const ctu::PrimitiveCells c = cells(r - 2, r);
     if (flatten) {
-      ctu::flattening_1d_row(at(q.pressure, r), at(q.velocity_y, r), sy, fp, -1, w + 1,
+      ctu::flattening_1d_row(c.pressure, c.velocity_y, cy, fp, -1, w + 1,
                              rows.flattening_y[TileRows::ring3(r)]);
     }
     if (fourth_order) {
-      ctu::mc_slope_row(cells(r), sy, -1, w + 1, rows.mc_y[TileRows::ring3(r)]);
+      ctu::mc_slope_row(c, cy, -1, w + 1, rows.mc_y[TileRows::ring3(r)]);
     }
   };
   if (!flatten) std::fill(rows.flattening - 1, rows.flattening + w + 1, 1.0);
+  for (int r = j0 - 4; r <= j0; ++r) compute_cells(r);
   prepare_row_along_y(j0 - 2);
+  compute_cells(j0 + 1);
   prepare_row_along_y(j0 - 1);
 
   for (int r = j0 - 1; r <= j1; ++r) {
     const int now = TileRows::ring2(r), before = TileRows::ring2(r - 1);
+    compute_cells(r + 3);  // row r reads rows r - 1 .. r + 3 (step 4a along y of row r + 1)
     prepare_row_along_y(r + 1);
+    const ctu::PrimitiveCells here = cells(r - 1, r);
+    ctu::sound_speed_row(here.density, here.pressure, gamma, -1, w + 1, rows.sound_speed);
     // Step 4a: xi of row r.
     if (flatten) {
-      ctu::flattening_1d_row(at(q.pressure, r), at(q.velocity_x, r), 1, fp, -2, w + 2,
-                             rows.flattening_x);
-      ctu::flattening_row(at(q.pressure, r), sy, rows.flattening_x,
+      ctu::flattening_1d_row(here.pressure, here.velocity_x, 1, fp, -2, w + 2, rows.flattening_x);
+      ctu::flattening_row(here.pressure, cy, rows.flattening_x,
                           rows.flattening_y[TileRows::ring3(r - 1)],
                           rows.flattening_y[TileRows::ring3(r)],
                           rows.flattening_y[TileRows::ring3(r + 1)], -1, w + 1, rows.flattening);
@@ -259,7 +287,7 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
     ctu::TraceInputs along_y{y_cells(r), rows.flattening, {}, {}, dt / g.dy};
     if (fourth_order) {
       const ctu::PrimitiveRows& mx = rows.mc_x;
-      ctu::mc_slope_row(cells(r), 1, -2, w + 2, mx);
+      ctu::mc_slope_row(here, 1, -2, w + 2, mx);
       const double* x_slopes[4] = {mx.density, mx.velocity_x, mx.velocity_y, mx.pressure};
       const ctu::PrimitiveRows& below = rows.mc_y[TileRows::ring3(r - 1)];
       const ctu::PrimitiveRows& above = rows.mc_y[TileRows::ring3(r + 1)];
@@ -298,7 +326,7 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
                            dt_over_2dx, gas_, 0, w, 0, y_faces_end, rows.corrected_right);
     riemann(rows.corrected_left, rows.corrected_right, 0, w, gamma, rows.flux_y[now]);
     if (viscosity > 0.0) {
-      ctu::corner_divergence_row(at(q.velocity_x, r), at(q.velocity_y, r), sy, g.dx, g.dy, 0, w + 1,
+      ctu::corner_divergence_row(here.velocity_x, here.velocity_y, cy, g.dx, g.dy, 0, w + 1,
                                  rows.corners[now]);
       ctu::add_viscosity_row(rows.flux_y[now], rows.corners[now], rows.corners[now] + 1,
                              y_conserved(r), sy, viscosity, g.dy, 0, w);

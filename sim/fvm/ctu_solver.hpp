@@ -39,14 +39,16 @@ class CtuSolver {
   [[nodiscard]] const PrimitiveFields& primitives() const { return primitives_; }
   [[nodiscard]] const FvmFallbackCounts& fallbacks() const { return fallbacks_; }
 
-  /// Refills the ghost cells and recomputes primitives and sound speeds everywhere.
+  /// Refills the ghost cells and recomputes primitives and sound speeds everywhere (for
+  /// cfl_time_step() and the callers that read primitives(); advance() needs none of it).
   void update_primitives();
 
   /// The CFL-limited time step, cfl * min over interior cells of min(dx/(|u|+c), dy/(|v|+c)),
   /// from the current primitives (call update_primitives() first).
   [[nodiscard]] double cfl_time_step() const;
 
-  /// Advances the conserved state by dt (steps 1-10 of the notes). Recomputes primitives first.
+  /// Advances the conserved state by dt (steps 1-10 of the notes), from the conserved state
+  /// alone. Does not touch primitives(): they still describe the state they were made from.
   void advance(double dt);
 
   /// Bytes the solver allocates for a grid (fields and scratch), for `blast run --plan`.
