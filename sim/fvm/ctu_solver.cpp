@@ -161,7 +161,9 @@ void CtuSolver::advance(double dt) {
   const GridGeometry& g = geometry_;
   const int threads = omp_get_max_threads();
   const int tiles_x = (g.nx + kTileColumns - 1) / kTileColumns;
-  const int strips = std::clamp((kTilesPerThread * threads + tiles_x - 1) / tiles_x, 1,
+  // One thread has no one to hand work to: one strip, no halo rows swept twice.
+  const int tiles_per_thread = threads == 1 ? 1 : kTilesPerThread;
+  const int strips = std::clamp((tiles_per_thread * threads + tiles_x - 1) / tiles_x, 1,
                                 std::max(1, g.ny / kMinTileRows));
   const int tiles = tiles_x * strips;
   if (tile_rows_.size() < static_cast<std::size_t>(threads)) tile_rows_.resize(threads);
