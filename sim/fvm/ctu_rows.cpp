@@ -6,6 +6,10 @@
 // - branch-free per-cell code (reconstruction.hpp), selects on values computed on both sides;
 // - row views (structs of pointers) copied into locals before the loop: through a reference GCC
 //   reloads their pointers every iteration and turns every access into a gather or scatter;
+// - no 32-bit integers in a loop of doubles (counts are std::int64_t): the vectoriser sizes its
+//   factor by the narrowest type, and 16 lanes of doubles take two registers per value and
+//   spill (check with -fdump-tree-vect-details, "vectorization factor");
+// - min_value rather than nested std::min (reconstruction.hpp);
 // - -fno-math-errno for this file (sim/fvm/CMakeLists.txt), without which no sqrt vectorises.
 #include "fvm/ctu_rows.hpp"
 
@@ -69,7 +73,9 @@ std::int64_t trace_row_with(const TraceInputs in, int begin, int end,
     const bool low_ok = physical(traced.low_face_right);
     high_face_left.set(i, choose(high_ok, traced.high_face_left, cell));
     low_face_right.set(i, choose(low_ok, traced.low_face_right, cell));
-    if constexpr (kCounted) fallbacks += static_cast<int>(!high_ok) + static_cast<int>(!low_ok);
+    if constexpr (kCounted) {
+      fallbacks += static_cast<std::int64_t>(!high_ok) + static_cast<std::int64_t>(!low_ok);
+    }
   }
   return fallbacks;
 }
@@ -97,7 +103,7 @@ std::int64_t corrected_row_with(const FaceStateRow traced, const FaceFluxRow acr
     const RiemannState result{p.density, p.velocity_x, p.velocity_y, p.pressure};
     const bool ok = physical(result);
     out.set(i, choose(ok, result, state));
-    if constexpr (kCounted) fallbacks += static_cast<int>(!ok);
+    if constexpr (kCounted) fallbacks += static_cast<std::int64_t>(!ok);
   }
   return fallbacks;
 }
@@ -127,7 +133,9 @@ void flattening_row(const double* pressure, std::ptrdiff_t stride, const double*
     const double upstream_x = upstream_flattening(xi_x[i - 1], xi_x[i + 1], p[i - 1], p[i + 1]);
     const double upstream_y =
         upstream_flattening(xi_y_below[i], xi_y_above[i], p_below[i], p_above[i]);
-    out[i] = std::min(std::min(xi_x[i], upstream_x), std::min(xi_y[i], upstream_y));
+    // min_value, not std::min: nested std::min of temporaries selects between their
+    // addresses, and GCC then spills the vectors to the stack and gathers them back.
+    out[i] = min_value(min_value(xi_x[i], upstream_x), min_value(xi_y[i], upstream_y));
   }
 }
 

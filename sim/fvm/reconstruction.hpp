@@ -22,6 +22,12 @@
 
 namespace blast {
 
+/// std::min by value: the same result (b < a ? b : a), but nested calls on temporaries stay in
+/// registers (std::min returns a reference, and a choice of references became a gather).
+[[nodiscard]] BLAST_VECTOR_INLINE double min_value(double a, double b) {
+  return b < a ? b : a;
+}
+
 /// Monotonised-central slope: minmod-like choice of the centred difference and twice the one-sided
 /// differences, zero at extrema (van Leer 1977).
 [[nodiscard]] BLAST_VECTOR_INLINE double mc_slope(double q_minus, double q, double q_plus) {
