@@ -48,7 +48,8 @@ namespace blast {
 namespace {
 
 // Tiling. Wider tiles stream the grid's rows in longer runs (measured: 1024 columns ~10% faster
-// than 256); 1024 columns of TileRows are ~720 kB, what a 1 MB L2 holds. The two halo rows of a
+// than 256); 1024 columns of TileRows are ~1 MB, about what L2 holds (since the cell primitives
+// moved into TileRows, 512 columns measured no different at 1024^2). The two halo rows of a
 // strip are traced twice, so strips should not be too short; a few tiles per thread let a core
 // slowed down by other work hand its share to the others.
 constexpr int kTileColumns = 1024;
