@@ -6,6 +6,10 @@
 // - branch-free per-cell code (reconstruction.hpp), selects on values computed on both sides;
 // - row views (structs of pointers) copied into locals before the loop: through a reference GCC
 //   reloads their pointers every iteration and turns every access into a gather or scatter;
+// - no 32-bit integers in a loop of doubles (counts are std::int64_t): the vectoriser sizes its
+//   factor by the narrowest type, and 16 lanes of doubles take two registers per value and
+//   spill (check with -fdump-tree-vect-details, "vectorization factor");
+// - min_value rather than nested std::min (reconstruction.hpp);
 // - -fno-math-errno for this file (sim/fvm/CMakeLists.txt), without which no sqrt vectorises.
 #include "fvm/ctu_rows.hpp"
 
@@ -69,7 +73,9 @@ std::int64_t trace_row_with(const TraceInputs in, int begin, int end,
     const bool low_ok = physical(traced.low_face_right);
     high_face_left.set(i, choose(high_ok, traced.high_face_left, cell));
     low_face_right.set(i, choose(low_ok, traced.low_face_right, cell));
-    if constexpr (kCounted) fallbacks += static_cast<int>(!high_ok) + static_cast<int>(!low_ok);
+    if constexpr (kCounted) {
+      fallbacks += static_cast<std::int64_t>(!high_ok) + static_cast<std::int64_t>(!low_ok);
+    }
   }
   return fallbacks;
 }
@@ -97,7 +103,7 @@ std::int64_t corrected_row_with(const FaceStateRow traced, const FaceFluxRow acr
     const RiemannState result{p.density, p.velocity_x, p.velocity_y, p.pressure};
     const bool ok = physical(result);
     out.set(i, choose(ok, result, state));
-    if constexpr (kCounted) fallbacks += static_cast<int>(!ok);
+    if constexpr (kCounted) fallbacks += static_cast<std::int64_t>(!ok);
   }
   return fallbacks;
 }
@@ -127,7 +133,9 @@ void flattening_row(const double* pressure, std::ptrdiff_t stride, const double*
     const double upstream_x = upstream_flattening(xi_x[i - 1], xi_x[i + 1], p[i - 1], p[i + 1]);
     const double upstream_y =
         upstream_flattening(xi_y_below[i], xi_y_above[i], p_below[i], p_above[i]);
-    out[i] = std::min(std::min(xi_x[i], upstream_x), std::min(xi_y[i], upstream_y));
+    // min_value, not std::min: nested std::min of temporaries selects between their
+    // addresses, and GCC then spills the vectors to the stack and gathers them back.
+    out[i] = min_value(min_value(xi_x[i], upstream_x), min_value(xi_y[i], upstream_y));
   }
 }
 
@@ -199,6 +207,28 @@ void add_viscosity_row(const FaceFluxRow& flux_row, const double* corner_a, cons
   }
 }
 
+void primitive_row(const AxisConserved& cells_row, const IdealGas& gas, int begin, int end,
+                   const PrimitiveRows& out_row, const PrimitiveRows& copy_row) {
+  const AxisConserved u = cells_row;  // local copies of the views
+  const PrimitiveRows out = out_row, copy = copy_row;
+  const IdealGas eos = gas;
+#pragma omp simd
+  for (int i = begin; i < end; ++i) {
+    const Primitive q = eos.to_primitive(
+        {u.density[i], u.normal_momentum[i], u.tangential_momentum[i], u.energy[i]});
+    out.density[i] = copy.density[i] = q.density;
+    out.velocity_x[i] = copy.velocity_x[i] = q.velocity_x;
+    out.velocity_y[i] = copy.velocity_y[i] = q.velocity_y;
+    out.pressure[i] = copy.pressure[i] = q.pressure;
+  }
+}
+
+void sound_speed_row(const double* density, const double* pressure, double gamma, int begin,
+                     int end, double* out) {
+#pragma omp simd
+  for (int i = begin; i < end; ++i) out[i] = cell_sound_speed(density[i], pressure[i], gamma);
+}
+
 void update_row(const AxisConserved& old_row, const ConservedRow& updated_row,
                 const FaceFluxRow& flux_x_row, const FaceFluxRow& flux_y_below_row,
                 const FaceFluxRow& flux_y_above_row, double dt_dx, double dt_dy, int begin,
@@ -230,8 +260,8 @@ void update_row(const AxisConserved& old_row, const ConservedRow& updated_row,
 
 namespace {
 
-constexpr int kRowsPerTile =
-    3 + 1 + 1 + 4 + 3 * 4 + 2 * 4 + 2 * 4 + 2 * 4 + 4 + 2 * 4 + 2 * 4 + 2 * 4 + 4 + 2 + 2 * 4;
+constexpr int kRowsPerTile = 2 * TileRows::kCellSlots * 4 + 1 + 3 + 1 + 1 + 4 + 3 * 4 + 2 * 4 +
+                             2 * 4 + 2 * 4 + 4 + 2 * 4 + 2 * 4 + 2 * 4 + 4 + 2 + 2 * 4;
 
 /// Doubles per row: the cells plus ghosts on each side, rounded up to a cache line.
 std::size_t row_length(int width, int ghost) {
@@ -252,6 +282,14 @@ TileRows::TileRows(std::vector<double>& storage, int width, int ghost) {
   auto take_primitive = [&]() { return PrimitiveRows{take(), take(), take(), take()}; };
   auto take_states = [&]() { return FaceStateRow{take(), take(), take(), take()}; };
   auto take_fluxes = [&]() { return FaceFluxRow{take(), take(), take(), take()}; };
+  // The cell slots: 2 * kCellSlots consecutive rows per variable.
+  double** cell_fields[4] = {&cells.density, &cells.velocity_x, &cells.velocity_y, &cells.pressure};
+  for (double** field : cell_fields) {
+    *field = take();
+    for (int k = 1; k < 2 * kCellSlots; ++k) take();
+  }
+  cell_stride = static_cast<std::ptrdiff_t>(length);
+  sound_speed = take();
   for (double*& r : flattening_y) r = take();
   flattening_x = take();
   flattening = take();
