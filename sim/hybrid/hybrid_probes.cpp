@@ -99,19 +99,6 @@ RadialProfile radial_density_profile(const GridView& grid, const ParticleView& p
   return profile;
 }
 
-PeakDensity peak_density(const GridView& grid, const ParticleView& particles,
-                         std::array<double, 2> center) {
-  if (grid.geometry == nullptr || grid.region == nullptr) {
-    throw std::invalid_argument("hybrid peak_density needs a grid with SPH regions");
-  }
-  PeakDensity peak;
-  // One site per cell is enough for the maximum: beta = 1 samples the cell centre.
-  for_each_sample(grid, particles, 1, [&](double x, double y, double density) {
-    if (density > peak.density) peak = {density, std::hypot(x - center[0], y - center[1])};
-  });
-  return peak;
-}
-
 RegionCounts count_regions(const GridView& grid) {
   RegionCounts counts;
   for (std::int8_t r : *grid.region) {

@@ -30,10 +30,6 @@ namespace blast::hybrid {
                                                    const ParticleView& particles, int beta,
                                                    std::array<double, 2> center, double bin_width);
 
-/// The densest of the active particles in SPH-active cells and the other cells.
-[[nodiscard]] PeakDensity peak_density(const GridView& grid, const ParticleView& particles,
-                                       std::array<double, 2> center);
-
 /// Particles per SPH-active or boundary cell is beta^2 on a full lattice; this counts the
 /// interior cells in each region, [fvm_only, sph_boundary, sph_active].
 struct RegionCounts {

@@ -47,14 +47,14 @@ void ProbeWriter::write_row(const RunView& view) {
   const auto particles = view.simulation.particles();
   if (grid && grid->region && particles && view.scene.method == Method::hybrid) {
     // The hybrid: its particles where SPH is active, its cells elsewhere, sampled on the
-    // particle lattice (rings of the particle spacing, as SPH's).
-    const PeakDensity p = hybrid::peak_density(*grid, *particles, center_);
+    // particle lattice (rings of the particle spacing, as SPH's). Peak: of the rings, as SPH's.
+    const int beta = view.scene.hybrid.beta;
+    const RadialProfile profile = hybrid::radial_density_profile(*grid, *particles, beta, center_,
+                                                                 grid->geometry->dx / beta);
+    const PeakDensity p = profile_peak(profile);
     peak = p.density;
     peak_radius = p.radius;
-    const int beta = view.scene.hybrid.beta;
-    shock = shock_radius(hybrid::radial_density_profile(*grid, *particles, beta, center_,
-                                                        grid->geometry->dx / beta),
-                         view.scene.ambient.density);
+    shock = shock_radius(profile, view.scene.ambient.density);
   } else if (grid) {
     const PeakDensity p = peak_density(*grid->geometry, *grid->conserved, center_);
     peak = p.density;
@@ -64,13 +64,16 @@ void ProbeWriter::write_row(const RunView& view) {
     shock = shock_radius(profile, view.scene.ambient.density);
   } else if (particles) {
     // SPH alone: its active particles, in rings of the initial particle spacing (as the grid's
-    // rings are one cell), so that the SPH rows are comparable with the FVM's.
-    const PeakDensity p = sph::peak_density(*particles, center_);
+    // rings are one cell), so that the SPH rows are comparable with the FVM's. The peak is the
+    // densest ring's mean, not the densest particle: a particle of the 1 kt charge carries
+    // 800 times an air particle's mass, and its own kernel gives it 30-40 kg/m^3 wherever the
+    // blast has carried it.
+    const double spacing = view.scene.sph.particle_spacing.value_or(view.scene.domain.cell_size);
+    const RadialProfile profile = sph::radial_density_profile(*particles, center_, spacing);
+    const PeakDensity p = profile_peak(profile);
     peak = p.density;
     peak_radius = p.radius;
-    const double spacing = view.scene.sph.particle_spacing.value_or(view.scene.domain.cell_size);
-    shock = shock_radius(sph::radial_density_profile(*particles, center_, spacing),
-                         view.scene.ambient.density);
+    shock = shock_radius(profile, view.scene.ambient.density);
   }
   out_ << view.time << ',' << view.step << ',' << view.dt << ',' << to_string(view.limit) << ','
        << view.wall_seconds << ',' << totals.mass << ',' << totals.momentum_x << ','

@@ -48,6 +48,14 @@ PeakDensity peak_density(const GridGeometry& g, const ConservedFields& fields,
   return peak;
 }
 
+PeakDensity profile_peak(const RadialProfile& profile) {
+  PeakDensity peak;
+  for (std::size_t b = 0; b < profile.density.size(); ++b) {
+    if (profile.density[b] > peak.density) peak = {profile.density[b], profile.radius[b]};
+  }
+  return peak;
+}
+
 double shock_radius(const RadialProfile& profile, double ambient_density) {
   const auto& rho = profile.density;
   if (rho.empty()) return 0.0;

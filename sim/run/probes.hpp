@@ -25,6 +25,8 @@ struct PeakDensity {
   double density = 0.0;
   double radius = 0.0;  ///< distance of the densest cell from the centre
 };
+/// The densest ring of a radial profile (its mean density and the ring's centre radius).
+[[nodiscard]] PeakDensity profile_peak(const RadialProfile& profile);
 [[nodiscard]] PeakDensity peak_density(const GridGeometry& geometry, const ConservedFields& fields,
                                        std::array<double, 2> center);
 

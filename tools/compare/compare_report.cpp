@@ -177,10 +177,11 @@ std::string report_markdown(const Compare& compare, const CompareRuns& runs,
         << or_dash(number(ratio(data, Method::fvm, Method::hybrid, t), "%.3g")) << " |\n";
   }
   for (bool peak : {false, true}) {
-    out << (peak ? "\n## Peak density\n\nThe largest density (kg/m³) of the grid's cells (SPH: "
-                   "of its active particles; the hybrid: of its cells, which hold the particles' "
-                   "deposit) against the largest of the reference profile; error relative to the "
-                   "reference.\n\n| time µs | reference | Sedov-Taylor |"
+    out << (peak ? "\n## Peak density\n\nThe largest density (kg/m³) of the FVM's cells; of SPH "
+                   "and the hybrid the densest ring of the azimuthal mean (one particle spacing; "
+                   "the hybrid's particles where SPH is active, its cells elsewhere), since a "
+                   "single charge particle keeps 30-40 kg/m³; against the largest of the "
+                   "reference profile; error relative to the reference.\n\n| time µs | reference | Sedov-Taylor |"
                  : "\n## Shock radius\n\nRadius (m) of the peak of the azimuthal-mean density "
                    "(probes.csv: rings of one cell, SPH of one particle spacing) against the "
                    "radius of the reference's density maximum; error relative to the reference."
