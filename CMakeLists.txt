@@ -17,6 +17,7 @@ option(BLAST_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(BLAST_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(BLAST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BLAST_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+option(BLAST_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only; implies the sanitizers)" OFF)
 
 # Hot loops are written to vectorise; -O3 and the CPU's vector width matter for them.
 # No fused multiply-adds: contraction would make the x and y sweeps round differently and break
@@ -29,6 +30,17 @@ endif()
 include(cmake/Dependencies.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(BLAST_BUILD_FUZZERS)
+  # libFuzzer ships with clang; every object gets its coverage instrumentation, and the fuzz
+  # executables link its main (tests/fuzz/CMakeLists.txt). Findings are only worth having
+  # with ASan and UBSan watching.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BLAST_BUILD_FUZZERS needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ "
+                        "(Debian 12: apt-get install clang libclang-rt-14-dev)")
+  endif()
+  set(BLAST_SANITIZE ON CACHE BOOL "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(BLAST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -39,7 +51,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(tools)
-if(BLAST_BUILD_TESTS)
+if(BLAST_BUILD_TESTS OR BLAST_BUILD_FUZZERS)
   enable_testing()
   add_subdirectory(tests)
 endif()

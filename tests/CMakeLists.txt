@@ -1,5 +1,9 @@
 # Catch2 tests, registered with CTest and labelled (unit, regression, ...).
 # Each room has its own tests/<room>/CMakeLists.txt calling blast_add_test().
+if(NOT BLAST_BUILD_TESTS)
+  add_subdirectory(fuzz)  # a fuzzing build without the test suite: the fuzz targets alone
+  return()
+endif()
 include(Catch)
 add_library(blast_test_main OBJECT test_main.cpp)
 target_link_libraries(blast_test_main PUBLIC Catch2::Catch2)
@@ -25,7 +29,7 @@ function(blast_add_test name label)
                        PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endfunction()
 
-foreach(room riemann scene fvm run timestep domain reference sph hybrid io render stability tools)
+foreach(room riemann scene fvm run timestep domain reference sph hybrid io render stability tools fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
