@@ -1,0 +1,322 @@
+// Hard 2D cases for SPH and the hybrid (issue 8), as fvm_2d_test.cpp runs them for the FVM: a
+// point blast with its energy in one particle (SPH) or one cell (hybrid), Liska-Wendroff's
+// implosion in a closed box (both) and configuration 3 (hybrid; SPH's frozen boundary layers
+// cannot supply the inflow through its open sides), a shock leaving through an outflow end,
+// and hybrid particle regions that appear with a shock and disappear when it has left. The FVM
+// cases are in fvm_2d_test.cpp, the charges in charges_test.cpp.
+// Noh's implosion in particles is tests/sph/noh_test.cpp (label stability).
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "hybrid/hybrid_simulation.hpp"
+#include "reference/sedov_taylor.hpp"
+#include "run/observer.hpp"
+#include "run/probes.hpp"
+#include "run/run_loop.hpp"
+#include "sph/particle_probes.hpp"
+#include "sph/sph_simulation.hpp"
+#include "stability_checks.hpp"
+
+using namespace blast;
+using namespace blast::stability;
+
+namespace {
+
+Region box_region(std::array<double, 4> box, GasState state) {
+  Region r;
+  r.shape = RegionShape::box;
+  r.box = box;
+  r.state = state;
+  return r;
+}
+
+std::unique_ptr<Simulation> make(const Scene& scene) {
+  if (scene.method == Method::sph) return std::make_unique<SphSimulation>(scene);
+  return std::make_unique<HybridSimulation>(scene);
+}
+
+const char* method_name(const Scene& scene) {
+  return scene.method == Method::sph ? "SPH" : "hybrid";
+}
+
+/// Largest |rho(x, y) - rho(y, x)| / rho over the particles, each against the particle nearest
+/// its mirror image (brute force), and the largest mirror distance / spacing: SPH sums its
+/// neighbours in cell-list order, which the mirror does not share, so not to round-off.
+std::pair<double, double> particle_diagonal_asymmetry(const ParticleView& p, double spacing) {
+  double worst_density = 0.0, worst_distance = 0.0;
+  for (std::size_t n = 0; n < p.count; ++n) {
+    double best = 1e300;
+    std::size_t mirror = n;
+    for (std::size_t m = 0; m < p.count; ++m) {
+      const double dx = p.position_x[m] - p.position_y[n], dy = p.position_y[m] - p.position_x[n];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best) best = d2, mirror = m;
+    }
+    worst_distance = std::max(worst_distance, std::sqrt(best) / spacing);
+    worst_density =
+        std::max(worst_density, std::abs(p.density[n] - p.density[mirror]) / p.density[n]);
+  }
+  return {worst_density, worst_distance};
+}
+
+/// max |rho(i, j) - rho(j, i)| / rho over the grid.
+double grid_diagonal_asymmetry(const GridView& grid) {
+  const GridGeometry& g = *grid.geometry;
+  const CellField& rho = grid.conserved->density;
+  double worst = 0.0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      worst = std::max(worst,
+                       std::abs(rho[g.index(i, j)] - rho[g.index(j, i)]) / rho[g.index(i, j)]);
+  return worst;
+}
+
+Scene single_cell_sedov(Method method) {
+  // E = 1 per unit length in the middle particle (SPH: 65 x 65 particles) or the middle coarse
+  // cell (hybrid: 33 x 33 cells of 4 x 4 particles) of the unit square; ambient rho = 1,
+  // p = 1e-5; t = 0.05, Sedov-Taylor radius 0.23, far from the reflecting walls.
+  Scene s;
+  s.name = "sedov-one-cell";
+  s.method = method;
+  const int n = method == Method::sph ? 65 : 33;
+  s.domain.cell_size = 1.0 / n;
+  s.domain.boundary = {BoundaryKind::reflect, BoundaryKind::reflect, BoundaryKind::reflect,
+                       BoundaryKind::reflect};
+  s.hybrid.beta = 4;
+  s.ambient = {1.0, 0.0, 0.0, 1e-5};
+  const double c = (n / 2) / static_cast<double>(n);
+  Region cell = box_region({c, c + 1.0 / n, c, c + 1.0 / n}, {1.0, 0.0, 0.0, 1.0});
+  cell.state.pressure = (1.4 - 1.0) * n * n;  // E = p / (gamma - 1) dx^2 = 1
+  s.regions.push_back(cell);
+  s.time.end_time = 0.05;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a point blast with its energy in one particle or one cell stays physical",
+          "[stability][sph][hybrid]") {
+  for (Method method : {Method::sph, Method::hybrid}) {
+    const Scene scene = single_cell_sedov(method);
+    auto simulation = make(scene);
+    const Totals before = simulation->totals();
+    const RunSummary summary = run_simulation(scene, *simulation, {});
+    INFO(method_name(scene) << ": " << summary.outcome.failure);
+    REQUIRE(summary.outcome.completed);
+    require_physical(*simulation);
+    const Totals after = simulation->totals();
+    const RadialProfile profile =
+        method == Method::sph
+            ? sph::radial_density_profile(*simulation->particles(), {0.5, 0.5}, 1.0 / 65)
+            : radial_density_profile(*simulation->grid()->geometry, *simulation->grid()->conserved,
+                                     {0.5, 0.5}, 1.0 / 33);
+    const double radius = shock_radius(profile, 1.0);
+    const double exact = sedov_taylor_radius(1.0, 1.0, 0.05, 1.4);
+    const double energy_change = std::abs(after.energy / before.energy - 1.0);
+    const double mass_change = std::abs(after.mass / before.mass - 1.0);
+    std::cout << method_name(scene) << " single-cell Sedov: " << summary.steps
+              << " steps, radius " << radius << " (Sedov-Taylor " << exact << "), energy change "
+              << energy_change << ", mass change " << mass_change << "\n";
+    // Measured: SPH 0.2196 (2.2 % inside), hybrid 0.2248 (0.1 %), against 0.2245; energy and
+    // mass to round-off (1.3e-13 and 0; 2.4e-15 and 4.4e-16). The FVM test's bounds.
+    CHECK(std::abs(radius - exact) / exact < 0.05);
+    CHECK(energy_change < 1e-12);  // a closed box
+    CHECK(mass_change < 1e-12);
+  }
+}
+
+TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stability][sph][hybrid]") {
+  for (Method method : {Method::sph, Method::hybrid}) {
+    Scene s;
+    s.name = "implosion";
+    s.method = method;
+    s.domain.x_max = s.domain.y_max = 0.3;
+    // SPH: 50 x 50 particles; hybrid: 25 x 25 coarse cells, particles of 0.3 / 100.
+    s.domain.cell_size = method == Method::sph ? 0.3 / 50 : 0.3 / 25;
+    s.hybrid.beta = 4;
+    s.domain.boundary = {BoundaryKind::reflect, BoundaryKind::reflect, BoundaryKind::reflect,
+                         BoundaryKind::reflect};
+    s.ambient = {1.0, 0.0, 0.0, 1.0};
+    Region corner;
+    corner.shape = RegionShape::half_plane;  // x + y < 0.15
+    corner.point = {0.075, 0.075};
+    corner.normal = {-std::sqrt(0.5), -std::sqrt(0.5)};
+    corner.state = {0.125, 0.0, 0.0, 0.14};
+    s.regions.push_back(corner);
+    s.time.end_time = 0.6;
+    auto simulation = make(s);
+    const Totals before = simulation->totals();
+    const RunSummary summary = run_simulation(s, *simulation, {});
+    INFO(method_name(s) << ": " << summary.outcome.failure);
+    REQUIRE(summary.outcome.completed);
+    require_physical(*simulation);
+    const Totals after = simulation->totals();
+    const double energy_change = std::abs(after.energy / before.energy - 1.0);
+    const double mass_change = std::abs(after.mass / before.mass - 1.0);
+    std::cout << method_name(s) << " implosion: " << summary.steps << " steps, energy change "
+              << energy_change << ", mass change " << mass_change;
+    if (method == Method::sph) {
+      const auto [density, distance] =
+          particle_diagonal_asymmetry(*simulation->particles(), s.domain.cell_size);
+      std::cout << ", diagonal asymmetry: density " << density << ", position " << distance
+                << " spacings\n";
+    } else {
+      std::cout << ", diagonal asymmetry of the cells "
+                << grid_diagonal_asymmetry(*simulation->grid()) << "\n";
+    }
+    CHECK(energy_change < 1e-12);
+    CHECK(mass_change < 1e-12);
+  }
+}
+
+TEST_CASE("Liska-Wendroff configuration 3 with the hybrid", "[stability][hybrid]") {
+  // 50 x 50 coarse cells, particles of 1/100 (beta 2) where flagged; as the FVM test, t = 0.4.
+  Scene s;
+  s.name = "riemann2d-3";
+  s.method = Method::hybrid;
+  s.domain.cell_size = 1.0 / 50;
+  s.hybrid.beta = 2;
+  s.ambient = {0.138, 1.206, 1.206, 0.029};  // lower left
+  s.regions.push_back(box_region({0.8, 1.0, 0.8, 1.0}, {1.5, 0.0, 0.0, 1.5}));
+  s.regions.push_back(box_region({0.0, 0.8, 0.8, 1.0}, {0.5323, 1.206, 0.0, 0.3}));
+  s.regions.push_back(box_region({0.8, 1.0, 0.0, 0.8}, {0.5323, 0.0, 1.206, 0.3}));
+  s.time.end_time = 0.4;
+  HybridSimulation simulation(s);
+  const RunSummary summary = run_simulation(s, simulation, {});
+  INFO(summary.outcome.failure);
+  REQUIRE(summary.outcome.completed);
+  require_physical(simulation);
+  std::cout << "hybrid configuration 3: " << summary.steps << " steps, "
+            << simulation.hybrid_counters().peak_particles
+            << " particles at most, diagonal asymmetry of the cells "
+            << grid_diagonal_asymmetry(*simulation.grid()) << "\n";
+}
+
+namespace {
+
+/// Counts the particles beyond x = `x_watch` after every step.
+class ParticleWatch final : public Observer {
+ public:
+  explicit ParticleWatch(double x_watch) : x_watch_(x_watch) {}
+  [[nodiscard]] std::string name() const override { return "particle watch"; }
+  void on_step(const RunView& view) override {
+    const auto p = view.simulation.particles();
+    std::size_t beyond = 0;
+    if (p) {
+      for (std::size_t n = 0; n < p->count; ++n) beyond += p->position_x[n] > x_watch_;
+      most_ = std::max(most_, p->count);
+    }
+    peak_beyond_ = std::max(peak_beyond_, beyond);
+    last_beyond_ = beyond;
+  }
+  double x_watch_;
+  std::size_t most_ = 0, peak_beyond_ = 0, last_beyond_ = 0;
+};
+
+/// Sod's tube on [0, 1] with the interface at 0.3, to t = 0.5: the shock (speed 1.7522) leaves
+/// x = 1 at t = 0.40; the contact (speed 0.92745) is at 0.764 at the end, so x > 0.9 holds the
+/// uniform post-shock state rho = 0.26557, p = 0.30313, u = 0.92745 (Toro 4.3.3). A reflection
+/// off the outflow end would disturb it. 200 particles along the tube.
+Scene sod_leaving(Method method) {
+  Scene s;
+  s.name = "sod-out";
+  s.method = method;
+  const double spacing = 1.0 / 200;
+  s.hybrid.beta = 4;
+  s.domain.cell_size = method == Method::hybrid ? 4 * spacing : spacing;
+  s.domain.y_max = method == Method::hybrid ? 4 * s.domain.cell_size : spacing;
+  s.domain.boundary = {BoundaryKind::outflow, BoundaryKind::outflow, BoundaryKind::periodic,
+                       BoundaryKind::periodic};
+  s.ambient = {1.0, 0.0, 0.0, 1.0};
+  Region right;
+  right.shape = RegionShape::half_plane;
+  right.point = {0.3, 0.0};
+  right.normal = {1.0, 0.0};
+  right.state = {0.125, 0.0, 0.0, 0.1};
+  s.regions.push_back(right);
+  s.time.end_time = 0.5;
+  return s;
+}
+
+struct PostShock {
+  double density = 0.0, pressure = 0.0, velocity = 0.0;  ///< largest relative deviations
+};
+
+void note(PostShock& worst, double rho, double p, double u) {
+  worst.density = std::max(worst.density, std::abs(rho / 0.26557 - 1.0));
+  worst.pressure = std::max(worst.pressure, std::abs(p / 0.30313 - 1.0));
+  worst.velocity = std::max(worst.velocity, std::abs(u / 0.92745 - 1.0));
+}
+
+}  // namespace
+
+// Fails: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9: density
+// 53.5 %, pressure 61.9 % and velocity 73.7 % off the post-shock state, and the particle region
+// does not leave with the shock: 464 particles beyond x = 0.9 at most, 256 still there at the
+// end (the four coarse cells at the open end stay SPH; the run stays physical). [!mayfail]
+// until the hybrid lets a shock and its particle region out through an open side.
+TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region with it",
+          "[stability][hybrid][!mayfail]") {
+  const Scene s = sod_leaving(Method::hybrid);
+  HybridSimulation simulation(s);
+  std::vector<std::unique_ptr<Observer>> observers;
+  observers.push_back(std::make_unique<ParticleWatch>(0.9));
+  const auto& watch = static_cast<const ParticleWatch&>(*observers.back());
+  const RunSummary summary = run_simulation(s, simulation, observers);
+  INFO(summary.outcome.failure);
+  REQUIRE(summary.outcome.completed);
+  require_physical(simulation);
+  PostShock worst;
+  const GridView grid = *simulation.grid();
+  const GridGeometry& g = *grid.geometry;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      if (g.x_center(i) < 0.9) continue;
+      const std::size_t k = g.index(i, j);
+      const auto& u = *grid.conserved;
+      const Primitive q = simulation.gas().to_primitive(
+          {u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
+      note(worst, q.density, q.pressure, q.velocity_x);
+    }
+  }
+  std::cout << "hybrid Sod, shock out through x = 1: post-shock state in x > 0.9 within "
+            << worst.density << " (density), " << worst.pressure << " (pressure), "
+            << worst.velocity << " (velocity); particles beyond x = 0.9: " << watch.peak_beyond_
+            << " at most, " << watch.last_beyond_ << " at the end (of " << watch.most_
+            << " at most in all)\n";
+  CHECK(worst.density < 0.02);
+  CHECK(worst.pressure < 0.02);
+  CHECK(worst.velocity < 0.02);
+  // The particle region came with the shock and went with it.
+  CHECK(watch.peak_beyond_ > 0);
+  CHECK(watch.last_beyond_ == 0);
+}
+
+// Fails: SPH's open end is frozen particles, which the shock hits as a wall. Measured at t = 0.5
+// (0.1 after the shock reached x = 1), in 0.9 < x < 1: density 26.8 %, pressure 33.0 % and
+// velocity 10.4 % off the post-shock state (the run itself stays physical). [!mayfail] until
+// SPH has a boundary that lets a shock out (or the scene uses the hybrid, whose FVM does).
+TEST_CASE("SPH: a shock leaves through an outflow end", "[stability][sph][!mayfail]") {
+  const Scene s = sod_leaving(Method::sph);
+  SphSimulation simulation(s);
+  const RunSummary summary = run_simulation(s, simulation, {});
+  INFO(summary.outcome.failure);
+  REQUIRE(summary.outcome.completed);
+  require_physical(simulation);
+  PostShock worst;
+  const ParticleView p = *simulation.particles();
+  const auto active = static_cast<std::int8_t>(ParticleRegion::active);
+  for (std::size_t n = 0; n < p.count; ++n) {
+    if (p.position_x[n] < 0.9 || p.position_x[n] > 1.0 || p.region[n] != active) continue;
+    note(worst, p.density[n], p.pressure[n], p.velocity_x[n]);
+  }
+  std::cout << "SPH Sod, shock out through x = 1: post-shock state in 0.9 < x < 1 within "
+            << worst.density << " (density), " << worst.pressure << " (pressure), "
+            << worst.velocity << " (velocity)\n";
+  CHECK(worst.density < 0.02);
+  CHECK(worst.pressure < 0.02);
+  CHECK(worst.velocity < 0.02);
+}

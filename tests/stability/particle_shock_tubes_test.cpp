@@ -1,0 +1,206 @@
+// Hard 1D cases for SPH and the hybrid (issue 8): Toro's five Riemann problems in x and in y, and
+// LeBlanc's shock tube, as fvm_shock_tubes_test.cpp runs them for the FVM. Each runs to its end
+// time, ends physical in every cell and particle, keeps its totals, and stays near the exact
+// solution. SPH: one row of particles, periodic across, frozen particles beyond the two ends.
+// Hybrid: particles of the same spacing in coarse cells of beta = 4, a strip four cells wide.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+#include "hybrid/hybrid_simulation.hpp"
+#include "reference/riemann_reference.hpp"
+#include "run/fvm_simulation.hpp"
+#include "run/run_loop.hpp"
+#include "sph/particle_probes.hpp"
+#include "sph/sph_simulation.hpp"
+#include "stability_checks.hpp"
+
+using namespace blast;
+using namespace blast::stability;
+
+namespace {
+
+Scene particle_tube(const ShockTube& t, Method method, bool along_x) {
+  Scene s;
+  s.name = t.name;
+  s.method = method;
+  s.gamma = t.gamma;
+  const double spacing = t.length / t.cells;
+  s.hybrid.beta = 4;
+  s.domain.cell_size = method == Method::hybrid ? 4 * spacing : spacing;
+  const double width = method == Method::hybrid ? 4 * s.domain.cell_size : spacing;
+  s.domain.x_max = along_x ? t.length : width;
+  s.domain.y_max = along_x ? width : t.length;
+  const BoundaryKind ends = BoundaryKind::outflow, across = BoundaryKind::periodic;
+  s.domain.boundary = along_x ? std::array{ends, ends, across, across}
+                              : std::array{across, across, ends, ends};
+  s.ambient = t.left;
+  Region right;
+  right.shape = RegionShape::half_plane;
+  right.point = along_x ? std::array<double, 2>{t.interface, 0.0}
+                        : std::array<double, 2>{0.0, t.interface};
+  right.normal = along_x ? std::array<double, 2>{1.0, 0.0} : std::array<double, 2>{0.0, 1.0};
+  right.state = t.right;
+  if (!along_x) {
+    std::swap(right.state.velocity_x, right.state.velocity_y);
+    std::swap(s.ambient.velocity_x, s.ambient.velocity_y);
+  }
+  s.regions.push_back(right);
+  s.time.end_time = t.end_time;
+  s.reference.kind = ReferenceKind::riemann;
+  s.reference.direction = along_x ? "x" : "y";
+  s.reference.position = t.interface;
+  return s;
+}
+
+struct TubeResult {
+  double l1 = 0.0;
+  TubeBalance balance;
+  double mass_change = 0.0;  ///< |M_end / M_0 - 1|
+  long steps = 0;
+};
+
+TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
+  const Scene scene = particle_tube(t, method, along_x);
+  std::unique_ptr<Simulation> simulation;
+  if (method == Method::sph) {
+    simulation = std::make_unique<SphSimulation>(scene);
+  } else {
+    simulation = std::make_unique<HybridSimulation>(scene);
+  }
+  const Totals before = simulation->totals();
+  const RunSummary summary = run_simulation(scene, *simulation, {});
+  INFO(t.name << (method == Method::sph ? " SPH" : " hybrid") << (along_x ? " along x" : " along y")
+              << ": " << summary.outcome.failure);
+  REQUIRE(summary.outcome.completed);
+  require_physical(*simulation);
+  const Totals after = simulation->totals();
+  TubeResult r;
+  r.steps = summary.steps;
+  r.mass_change = std::abs(after.mass / before.mass - 1.0);
+  GasState left = scene.ambient, right = scene.regions[0].state;
+  const double width = along_x ? scene.domain.y_max : scene.domain.x_max;
+  r.balance = tube_balance(before, after, left, right, t.gamma, along_x, width, summary.time);
+  const RiemannReference exact(scene);
+  if (method == Method::sph) {
+    // Along y, the same measure on the particles seen with x and y exchanged.
+    ParticleView p = *simulation->particles();
+    if (!along_x) std::swap(p.position_x, p.position_y);
+    r.l1 = sph::density_l1_error(
+        p,
+        [&](double a, double b) {
+          return along_x ? exact.at(a, b, summary.time).density
+                         : exact.at(b, a, summary.time).density;
+        },
+        0.0, t.length);
+  } else {
+    // The hybrid's coarse cells after the deposit: the state the coupled method hands on.
+    const GridView grid = *simulation->grid();
+    r.l1 = density_l1_error(scene, *grid.geometry, *grid.conserved, summary.time);
+  }
+  std::cout << t.name << (method == Method::sph ? " SPH" : " hybrid") << (along_x ? " x" : " y")
+            << ": " << r.steps << " steps, L1 density error " << r.l1 << ", mass change "
+            << r.mass_change << ", balance through the ends: mass " << r.balance.mass
+            << ", momentum " << r.balance.momentum << ", energy " << r.balance.energy << "\n";
+  return r;
+}
+
+}  // namespace
+
+// Measured (200 particles; 240 for test 3) and the bounds checked, measured + 30 % as the FVM
+// tests state theirs:
+//   SPH     L1 5.15e-3, 1.74e-2, 8.41e-2, 9.83e-2 (tests 1-4); momentum and energy through the
+//           ends within 1.3e-4 and 4.1e-5 of the initial states' fluxes (the frozen end layers
+//           push through kernel sums, not exactly p x width); mass to round-off (3.6e-15).
+//           Test 5 streams in through its left end at 19.6 and frozen particles supply no
+//           inflow: the left half empties (L1 5.7, 0.5 % of the mass leaves), so SPH is checked
+//           for stability only there.
+//   hybrid  L1 of the coarse cells 1.26e-2, 7.80e-2, 0.107, 0.102, 1.36; the balance through
+//           the ends, largest of mass, momentum and energy, 5.4e-4, 8.1e-3, 2.5e-8, 3.1e-5,
+//           9.5e-2: not round-off as in a closed box, because the SPH region and its
+//           disturbances of the quiet gas reach the end cells and change the FVM's fluxes
+//           there. Accuracy against the FVM alone is the [!mayfail] test below.
+struct Expected {
+  double sph_l1;        ///< 0: stability only
+  double hybrid_l1;     ///< regression guard
+  double hybrid_balance;
+};
+constexpr Expected k_expected[] = {{6.7e-3, 1.63e-2, 7.0e-4},
+                                   {2.3e-2, 0.101, 1.06e-2},
+                                   {0.11, 0.140, 3.3e-8},
+                                   {0.128, 0.133, 4.1e-5},
+                                   {0.0, 1.77, 0.124}};
+
+TEST_CASE("SPH on Toro's five Riemann problems, in x and y", "[stability][sph]") {
+  for (int k = 0; k < 5; ++k) {
+    const ShockTube& t = k_toro[k];
+    const TubeResult x = run_tube(t, Method::sph, true);
+    const TubeResult y = run_tube(t, Method::sph, false);
+    INFO(t.name);
+    CHECK(std::abs(x.l1 - y.l1) <= 1e-5 * x.l1);  // the same run turned by 90 degrees
+    if (k_expected[k].sph_l1 == 0.0) continue;
+    for (const TubeResult& r : {x, y}) {
+      CHECK(r.l1 < k_expected[k].sph_l1);
+      CHECK(r.balance.mass < 1e-12);
+      CHECK(r.balance.momentum < 2e-4);
+      CHECK(r.balance.energy < 1e-4);
+    }
+  }
+}
+
+TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability][hybrid]") {
+  for (int k = 0; k < 5; ++k) {
+    const ShockTube& t = k_toro[k];
+    const TubeResult x = run_tube(t, Method::hybrid, true);
+    const TubeResult y = run_tube(t, Method::hybrid, false);
+    INFO(t.name);
+    CHECK(std::abs(x.l1 - y.l1) <= 1e-9 * x.l1);
+    for (const TubeResult& r : {x, y}) {
+      CHECK(r.l1 < k_expected[k].hybrid_l1);
+      CHECK(std::max({r.balance.mass, r.balance.momentum, r.balance.energy}) <
+            k_expected[k].hybrid_balance);
+    }
+  }
+}
+
+// Issue 4's requirement on the hybrid (tests/hybrid/hybrid_sod_test.cpp): more accurate than the
+// FVM alone on the hybrid's coarse grid. Measured, L1 density hybrid / coarse FVM (50 cells;
+// 60 for test 3): see the printed table; tests 2 and 5 are far off (the hybrid is worse than
+// its own coarse grid alone), hence [!mayfail] until the coupling meets it.
+TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
+          "[stability][hybrid][!mayfail]") {
+  for (const ShockTube& t : k_toro) {
+    const TubeResult hybrid = run_tube(t, Method::hybrid, true);
+    Scene coarse = particle_tube(t, Method::hybrid, true);
+    coarse.method = Method::fvm;
+    FvmSimulation fvm(coarse);
+    const RunSummary summary = run_simulation(coarse, fvm, {});
+    REQUIRE(summary.outcome.completed);
+    const double fvm_l1 =
+        density_l1_error(coarse, fvm.solver().geometry(), fvm.solver().conserved(), summary.time);
+    std::cout << t.name << ": L1 density hybrid " << hybrid.l1 << ", coarse FVM alone " << fvm_l1
+              << "\n";
+    INFO(t.name);
+    CHECK(hybrid.l1 <= fvm_l1);
+  }
+}
+
+TEST_CASE("SPH on LeBlanc's shock tube", "[stability][sph]") {
+  // 900 particles: measured L1 1.05e-2 (the FVM's 5.1e-4 at 900 cells: SPH's contact and its
+  // wall heating are far wider), momentum through the ends within 1.8e-4, energy 1.5e-6, mass
+  // to round-off; 757 steps.
+  const TubeResult r = run_tube(k_leblanc, Method::sph, true);
+  CHECK(r.l1 < 1.37e-2);
+  CHECK(r.balance.mass < 1e-12);
+  CHECK(r.balance.momentum < 2.3e-4);
+  CHECK(r.balance.energy < 1e-4);
+}
+
+// Fails: the hybrid (900 particles along, coarse cells of 0.04) stops with a non-physical state
+// after step 77, at t = 2.03 of 6 (the run loop's health check). [!mayfail] until the coupling
+// survives LeBlanc's 1e9 pressure ratio; SPH and the FVM alone both do.
+TEST_CASE("the hybrid on LeBlanc's shock tube", "[stability][hybrid][!mayfail]") {
+  const TubeResult r = run_tube(k_leblanc, Method::hybrid, true);
+  CHECK(r.balance.mass < 1e-6);
+}
