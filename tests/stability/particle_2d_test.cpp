@@ -174,6 +174,9 @@ TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stabilit
 
 TEST_CASE("Liska-Wendroff configuration 3 with the hybrid", "[stability][hybrid]") {
   // 50 x 50 coarse cells, particles of 1/100 (beta 2) where flagged; as the FVM test, t = 0.4.
+  // Measured: 61 steps, 9,816 particles at most, physical throughout; the cells' diagonal
+  // asymmetry is 8.0 % of the density (the FVM alone: 0), printed, not checked: the particle
+  // lattice and the SPH sums are not mirror-symmetric.
   Scene s;
   s.name = "riemann2d-3";
   s.method = Method::hybrid;

@@ -198,7 +198,8 @@ TEST_CASE("SPH on LeBlanc's shock tube", "[stability][sph]") {
 }
 
 // Fails: the hybrid (900 particles along, coarse cells of 0.04) stops with a non-physical state
-// after step 77, at t = 2.03 of 6 (the run loop's health check). [!mayfail] until the coupling
+// after step 77, at t = 2.03 of 6: cell (100, 0) at x = 4.02, density 0.0223, pressure
+// -3.13e-6, 4 bad cells in all (the run loop's health check). [!mayfail] until the coupling
 // survives LeBlanc's 1e9 pressure ratio; SPH and the FVM alone both do.
 TEST_CASE("the hybrid on LeBlanc's shock tube", "[stability][hybrid][!mayfail]") {
   const TubeResult r = run_tube(k_leblanc, Method::hybrid, true);
