@@ -158,14 +158,19 @@ TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stabilit
     const double mass_change = std::abs(after.mass / before.mass - 1.0);
     std::cout << method_name(s) << " implosion: " << summary.steps << " steps, energy change "
               << energy_change << ", mass change " << mass_change;
+    // Measured with two threads: SPH 450 steps, density 2.5e-15 and position 1.4e-13 spacings
+    // off the mirror; hybrid 119 steps, cells 2.4e-13 off; totals to 5e-14.
     if (method == Method::sph) {
       const auto [density, distance] =
           particle_diagonal_asymmetry(*simulation->particles(), s.domain.cell_size);
       std::cout << ", diagonal asymmetry: density " << density << ", position " << distance
                 << " spacings\n";
+      CHECK(density < 1e-11);
+      CHECK(distance < 1e-10);
     } else {
-      std::cout << ", diagonal asymmetry of the cells "
-                << grid_diagonal_asymmetry(*simulation->grid()) << "\n";
+      const double asymmetry = grid_diagonal_asymmetry(*simulation->grid());
+      std::cout << ", diagonal asymmetry of the cells " << asymmetry << "\n";
+      CHECK(asymmetry < 1e-10);
     }
     CHECK(energy_change < 1e-12);
     CHECK(mass_change < 1e-12);
@@ -175,8 +180,8 @@ TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stabilit
 TEST_CASE("Liska-Wendroff configuration 3 with the hybrid", "[stability][hybrid]") {
   // 50 x 50 coarse cells, particles of 1/100 (beta 2) where flagged; as the FVM test, t = 0.4.
   // Measured: 61 steps, 9,816 particles at most, physical throughout; the cells' diagonal
-  // asymmetry is 8.0 % of the density (the FVM alone: 0), printed, not checked: the particle
-  // lattice and the SPH sums are not mirror-symmetric.
+  // asymmetry is 2.5 % of the density with two OpenMP threads, 8.0 % with one (the FVM alone:
+  // 0), printed, not checked: the particle lattice and the SPH sums are not mirror-symmetric.
   Scene s;
   s.name = "riemann2d-3";
   s.method = Method::hybrid;

@@ -155,7 +155,9 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
     const TubeResult x = run_tube(t, Method::hybrid, true);
     const TubeResult y = run_tube(t, Method::hybrid, false);
     INFO(t.name);
-    CHECK(std::abs(x.l1 - y.l1) <= 1e-9 * x.l1);
+    // The same run turned by 90 degrees; not bit-for-bit (the SPH sums and the deposit add in
+    // another order along y): measured 3.4e-9 relative on test 5 with two threads, 0 with one.
+    CHECK(std::abs(x.l1 - y.l1) <= 1e-7 * x.l1);
     for (const TubeResult& r : {x, y}) {
       CHECK(r.l1 < k_expected[k].hybrid_l1);
       CHECK(std::max({r.balance.mass, r.balance.momentum, r.balance.energy}) <
