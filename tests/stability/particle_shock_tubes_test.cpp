@@ -167,9 +167,10 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 }
 
 // Issue 4's requirement on the hybrid (tests/hybrid/hybrid_sod_test.cpp): more accurate than the
-// FVM alone on the hybrid's coarse grid. Measured, L1 density hybrid / coarse FVM (50 cells;
-// 60 for test 3): see the printed table; tests 2 and 5 are far off (the hybrid is worse than
-// its own coarse grid alone), hence [!mayfail] until the coupling meets it.
+// FVM alone on the hybrid's coarse grid. Measured, L1 density hybrid vs coarse FVM (50 cells;
+// 60 for test 3): 1.26e-2 vs 7.8e-3, 7.80e-2 vs 1.42e-2, 0.107 vs 0.165, 0.102 vs 0.190,
+// 1.36 vs 0.97: tests 1, 2 and 5 fail (the hybrid is worse than its own coarse grid alone),
+// hence [!mayfail] until the coupling meets it.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
