@@ -8,6 +8,7 @@
 // h would make the dense regions scan hundreds of needless candidates.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -59,6 +60,30 @@ class CellList {
   template <class Scan>
   void for_each_range(double px, double py, double radius, Scan&& scan) const {
     for_each_range(block(px, py, radius), scan);
+  }
+
+  /// As for_each_range(px, py, radius, scan), but each row's range is cut to the columns that
+  /// the disc of `radius` reaches within that row (the row's nearest edge to py bounds |dy|), so
+  /// the scans hug the disc: for a radius of four cells, about a fifth fewer candidates than the
+  /// square. Every point within `radius` still lies in exactly one scanned range.
+  template <class Scan>
+  void for_each_range_in_disc(double px, double py, double radius, Scan&& scan) const {
+    const CellBlock b = block(px, py, radius);
+    const double cell = 1.0 / inv_cell_;
+    // A point binned by a rounded floor() may sit a hair outside its row: a margin keeps it.
+    const double margin = 1e-9 * cell;
+    const double radius2 = radius * radius;
+    for (int row = b.y_first; row <= b.y_last; ++row) {
+      const double low = y0_ + row * cell, high = low + cell;
+      const double dy = std::max(0.0, std::max(low - py, py - high) - margin);
+      const double reach = std::sqrt(std::max(0.0, radius2 - dy * dy));
+      const int x_first = cell_coordinate(px - reach, x0_, nx_);
+      const int x_last = cell_coordinate(px + reach, x0_, nx_);
+      const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+      const std::uint32_t begin = cell_start_[base + static_cast<std::size_t>(x_first)];
+      const std::uint32_t end = cell_start_[base + static_cast<std::size_t>(x_last) + 1];
+      if (begin < end) scan(begin, end);
+    }
   }
 
   /// The largest of per-cell values (indexed by cell) over a block.

@@ -32,7 +32,7 @@ void update_smoothing_lengths(ParticleArrays& p, std::size_t real, const CellLis
     const double xi = p.x[i], yi = p.y[i];
     const double inv_h = 0.5 / p.h[i];  // the pilot kernel has twice the smoothing length
     double pilot = 0.0;
-    cells.for_each_range(xi, yi, Kernel::support / inv_h,
+    cells.for_each_range_in_disc(xi, yi, Kernel::support / inv_h,
                          [&](std::uint32_t begin, std::uint32_t end) {
                            double sum = 0.0;
 #pragma omp simd reduction(+ : sum)

@@ -90,7 +90,9 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
     for (long block = 0; block < blocks; ++block) {
       const long first = block * kBlockParticles;
       const long last = std::min(count, first + kBlockParticles);
-      // The block's interacting pairs, in list order.
+      // The block's interacting pairs, in list order (at most its lists' length: one resize).
+      buffer.resize(list.offset[static_cast<std::size_t>(last)] -
+                    list.offset[static_cast<std::size_t>(first)]);
       std::size_t count_pairs = 0;
       for (long ii = first; ii < last; ++ii) {
         const std::size_t i = static_cast<std::size_t>(ii);
@@ -99,7 +101,6 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
           const std::size_t j = list.index[n];
           if (j < real && j < i) continue;                  // taken from j's list
           if (i_frozen && p.region[j] == frozen) continue;  // nothing moves
-          buffer.resize(count_pairs + 1);
           buffer.pair_i[count_pairs] = static_cast<std::uint32_t>(i);
           buffer.pair_j[count_pairs] = static_cast<std::uint32_t>(j);
           ++count_pairs;

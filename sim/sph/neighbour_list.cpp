@@ -20,7 +20,7 @@ void gather(const CellList& cells, double xi, double yi, double hi, double suppo
   const double reach = support * hi, reach2 = reach * reach;
   const double* sx = cells.sorted_x().data();
   const double* sy = cells.sorted_y().data();
-  cells.for_each_range(xi, yi, reach, [&](std::uint32_t begin, std::uint32_t end) {
+  cells.for_each_range_in_disc(xi, yi, reach, [&](std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t k = begin; k < end; ++k) {
       const double dx = sx[k] - xi, dy = sy[k] - yi;
       if (dx * dx + dy * dy < reach2) found(k);
@@ -37,24 +37,36 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
   const long points = static_cast<long>(cells.size());
   const long count = static_cast<long>(owners);
 
-  // 1. Every point's gather list (ghosts too: a ghost of large h can reach a real particle).
+  // 1. Every point's gather list (ghosts too: a ghost of large h can reach a real particle), in
+  //    one search: each thread gathers a contiguous range of points into its own buffer and
+  //    counts; the buffers are then copied into place (a range's lists are contiguous).
   NeighbourList& own = scratch.own;
   own.offset.assign(static_cast<std::size_t>(points) + 1, 0);
-#pragma omp parallel for schedule(static, 512) if (points >= kParallelPairLoops)
-  for (long a = 0; a < points; ++a) {
-    std::uint32_t found = 0;
-    gather(cells, x[a], y[a], h[a], support,
-           [&](std::uint32_t k) { found += order[k] != static_cast<std::uint32_t>(a); });
-    own.offset[static_cast<std::size_t>(a) + 1] = found;
-  }
-  for (long a = 0; a < points; ++a) own.offset[a + 1] += own.offset[a];
-  own.index.resize(own.offset.back());
-#pragma omp parallel for schedule(static, 512) if (points >= kParallelPairLoops)
-  for (long a = 0; a < points; ++a) {
-    std::uint32_t* out = own.index.data() + own.offset[static_cast<std::size_t>(a)];
-    gather(cells, x[a], y[a], h[a], support, [&](std::uint32_t k) {
-      if (order[k] != static_cast<std::uint32_t>(a)) *out++ = order[k];
-    });
+  auto& gathered = scratch.gathered;
+#pragma omp parallel if (points >= kParallelPairLoops)
+  {
+#pragma omp single
+    gathered.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<std::uint32_t>& mine = gathered[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
+    long first = points, last = 0;
+#pragma omp for schedule(static) nowait
+    for (long a = 0; a < points; ++a) {
+      first = std::min(first, a), last = a + 1;
+      const std::size_t before = mine.size();
+      gather(cells, x[a], y[a], h[a], support, [&](std::uint32_t k) {
+        if (order[k] != static_cast<std::uint32_t>(a)) mine.push_back(order[k]);
+      });
+      own.offset[static_cast<std::size_t>(a) + 1] =
+          static_cast<std::uint32_t>(mine.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (long a = 0; a < points; ++a) own.offset[a + 1] += own.offset[a];
+      own.index.resize(own.offset.back());
+    }
+    if (first < last) std::copy(mine.begin(), mine.end(), own.index.begin() + own.offset[first]);
   }
 
   // 2. Pairs (b, a) where a gathered owner b but b's own support does not reach a.

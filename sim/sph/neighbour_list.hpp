@@ -25,6 +25,7 @@ struct NeighbourList {
 /// step so that the step allocates (and the kernel zero-fills fresh pages) only while they grow.
 struct NeighbourScratch {
   NeighbourList own;  ///< every point's gather list
+  std::vector<std::vector<std::uint32_t>> gathered;  ///< per thread: its points' gather lists
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> reverse;  ///< per thread
   std::vector<std::uint32_t> extra, next;
 };

@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -248,6 +249,7 @@ class PairRiemannBatch {
   };
   SideArrays left_, right_;              // the problems' side constants
   std::vector<double> p_, u_, status_;  // the answers
+  std::vector<std::uint32_t> active_;    // the lanes still iterating (solve()'s work list)
 };
 
 inline void PairRiemannBatch::grow() {
@@ -276,21 +278,43 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
     status[k] = newton ? kIterating : kFullSolver;
     p[k] = initial_guess(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, g);
   }
-  // 2. Newton iterations until every lane has converged or left for the full solver.
-  for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    long iterating = 0;
-#pragma omp simd reduction(+ : iterating)
-    for (long k = 0; k < n; ++k) {
-      // Every lane steps; the lanes already done keep their values (a select, not a branch).
-      const bool active = status[k] == kIterating;
+  // 2. Newton iterations until every lane has converged or left for the full solver. The first
+  //    runs over every lane; the later ones only over the lanes still iterating, gathered into
+  //    a list (most problems converge in a few steps, a few take more: iterating every lane
+  //    until the slowest is done spent most of the solver's time on finished lanes).
+#pragma omp simd
+  for (long k = 0; k < n; ++k) {
+    double pk = p[k];
+    const double s = newton_step(pk, u_r[k] - u_l[k], p_l[k], p_r[k], left.load(k), right.load(k),
+                                 g.beta);
+    const bool active = status[k] == kIterating;
+    p[k] = active ? pk : p[k];
+    status[k] = active ? s : status[k];
+  }
+  if (active_.size() < size_) active_.resize(rho_l_.size());
+  std::uint32_t* lanes = active_.data();
+  long count = 0;
+  for (long k = 0; k < n; ++k) {
+    lanes[count] = static_cast<std::uint32_t>(k);
+    count += status[k] == kIterating;
+  }
+  for (int iteration = 1; iteration < kMaxNewtonIterations && count > 0; ++iteration) {
+    // Each lane does exactly the operations of the full loop above: the same bits.
+#pragma omp simd
+    for (long a = 0; a < count; ++a) {
+      const std::uint32_t k = lanes[a];
       double pk = p[k];
-      const double s = newton_step(pk, u_r[k] - u_l[k], p_l[k], p_r[k], left.load(k), right.load(k),
-                                   g.beta);
-      p[k] = active ? pk : p[k];
-      status[k] = active ? s : status[k];
-      iterating += active & (s == kIterating);
+      status[k] = newton_step(pk, u_r[k] - u_l[k], p_l[k], p_r[k], left.load(k), right.load(k),
+                              g.beta);
+      p[k] = pk;
     }
-    if (iterating == 0) break;
+    long still = 0;
+    for (long a = 0; a < count; ++a) {
+      const std::uint32_t k = lanes[a];
+      lanes[still] = k;
+      still += status[k] == kIterating;
+    }
+    count = still;
   }
   // 3. u* of the converged lanes (eq. 4.9).
 #pragma omp simd

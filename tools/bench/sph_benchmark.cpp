@@ -4,11 +4,13 @@
 // The gas is perturbed (velocities +-5% of c, energies +-10%, seeded) so that every pair solves
 // a real Riemann problem; a uniform gas would take the solver's shortcut and flatter the figure.
 //   bench_sph --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
-// Counters: particle_updates (items/s), and the share of the step in each stage.
+// Counters: particle_updates (items/s, wall clock), per_cpu_s (particle-updates per CPU-second
+// of all threads: the figure to quote on a shared machine), and the share of each stage.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <ctime>
 #include <random>
 
 #include "run/simulation.hpp"
@@ -40,6 +42,13 @@ sph::GsphSolver make_box(int side, RiemannSolverKind riemann) {
   return sph::GsphSolver(std::move(particles), sph_box(scene), IdealGas{1.4}, scene.sph);
 }
 
+/// CPU seconds used by every thread of the process so far.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void step(benchmark::State& state, RiemannSolverKind riemann) {
   const int side = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
@@ -47,13 +56,18 @@ void step(benchmark::State& state, RiemannSolverKind riemann) {
   sph::GsphSolver solver = make_box(side, riemann);
   const double dt = solver.stable_time_step();
   const sph::StageTimes before = solver.stage_times();
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) solver.advance(dt);
+  const double cpu = process_cpu_seconds() - cpu_start;
   const sph::StageTimes& t = solver.stage_times();
   const double total = t.total() - before.total();
   const double n = static_cast<double>(side) * side;
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.counters["per_core"] =
       benchmark::Counter(state.iterations() * n / threads, benchmark::Counter::kIsRate);
+  // Per CPU-second of the whole process (all threads): on a shared machine the wall-clock rate
+  // mostly measures the other jobs.
+  state.counters["per_cpu_s"] = state.iterations() * n / cpu;
   auto share = [&](double now, double then) { return (now - then) / total; };
   state.counters["forces"] = share(t.forces, before.forces);
   state.counters["pilot_h"] = share(t.smoothing_length, before.smoothing_length);
