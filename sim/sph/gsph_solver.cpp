@@ -212,8 +212,9 @@ void GsphSolver::prepare() {
   lap(times_.ghosts, clock);
 
   // Pilot density with 2h, then h (Eqs. 19-20). Queries of radius 2 support h_i span about
-  // nine cells of support h_min / 2 per axis: the scanned square hugs the circle more closely
-  // than five cells twice as wide (about 400 candidates for 250 inside, not 500).
+  // nine cells of support h_min / 2 per axis; each row is cut to the disc
+  // (CellList::for_each_range_in_disc): about 1.34 candidates per particle inside, 1.61 for the
+  // square. (Cells half as wide scan fewer, 1.16, but measured slower: twice the rows, shorter.)
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
                0.5 * support * min_smoothing_length());
   update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
@@ -231,8 +232,10 @@ void GsphSolver::update_neighbours_and_density() {
   const double support = Kernel::support;
   ghosts_.build(particles_, real_, box_, support * max_smoothing_length());
   lap(times_.ghosts, clock);
+  // Cells of support h_min / 4 for the lists: the disc-cut gathers (radius support h) scan
+  // about 1.3 candidates per neighbour, 2.0 with the square of cells twice as wide.
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
-               0.5 * support * min_smoothing_length());
+               0.25 * support * min_smoothing_length());
   build_neighbour_list(cells_, particles_.x.data(), particles_.y.data(), particles_.h.data(), real_,
                        support, neighbours_, neighbour_scratch_);
   lap(times_.neighbours, clock);
