@@ -12,6 +12,7 @@
 #include "hybrid/coupling_regions.hpp"
 #include "hybrid/grid_transfer.hpp"
 #include "hybrid/injection_map.hpp"
+#include "sph/mass_splitting.hpp"
 #include "run/fvm_simulation.hpp"
 #include "sph/sph_simulation.hpp"
 
@@ -132,7 +133,10 @@ HybridSimulation::HybridSimulation(const Scene& scene)
   ConservedFields lattice;
   lattice.resize(fine.size());
   set_initial_conditions(scene, fine, lattice);
+  // Squares far heavier than the air's (the charge) are laid as n x n lighter particles, as in
+  // the stand-alone lattice (sph/mass_splitting.hpp).
   const IdealGas gas{scene.gamma};
+  const sph::MassSplitting splitting = sph::mass_splitting(scene, spacing_);
   sph::ParticleArrays particles;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
@@ -143,13 +147,13 @@ HybridSimulation::HybridSimulation(const Scene& scene)
         for (int a = 0; a < params_.beta; ++a) {
           const auto& site = sites[static_cast<std::size_t>(b * params_.beta + a)];
           const std::size_t k = fine.index(i * params_.beta + a, j * params_.beta + b);
-          const Primitive q = gas.to_primitive({lattice.density[k], lattice.momentum_x[k],
-                                                lattice.momentum_y[k], lattice.energy[k]});
-          append_particle(particles, next_id_++, site[0], site[1], q,
-                          q.density * spacing_ * spacing_, scene.gamma,
-                          cell == kCellActive ? kActive : kBoundary,
-                          scene.sph.kernel_factor * spacing_);
-          if (cell == kCellActive) ++counters_.injected;
+          const sph::LatticeSquare square{
+              site[0], site[1], spacing_,
+              gas.to_primitive({lattice.density[k], lattice.momentum_x[k], lattice.momentum_y[k],
+                                lattice.energy[k]}),
+              cell == kCellActive ? kActive : kBoundary, scene.sph.kernel_factor};
+          const int laid = sph::append_lattice_square(particles, square, gas, splitting, next_id_);
+          if (cell == kCellActive) counters_.injected += laid;
         }
       }
     }

@@ -9,6 +9,7 @@ target_sources(blast_sim PRIVATE
   gsph_solver.cpp
   lattice.cpp
   lattice_growth.cpp
+  mass_splitting.cpp
   neighbour_list.cpp
   particle_probes.cpp
   particles.cpp

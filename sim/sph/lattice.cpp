@@ -12,6 +12,7 @@
 #include "fvm/initial_conditions.hpp"
 #include "run/simulation.hpp"
 #include "sph/kernels.hpp"
+#include "sph/mass_splitting.hpp"
 
 namespace blast::sph {
 namespace {
@@ -73,38 +74,33 @@ ParticleArrays make_lattice(const Scene& scene, const Domain& d) {
   const Domain& full = scene.domain;  // the default radial centre is the full domain's
   const std::array<double, 2> radial_center = scene.sph.radial_center.value_or(
       std::array<double, 2>{0.5 * (full.x_min + full.x_max), 0.5 * (full.y_min + full.y_max)});
+  const MassSplitting splitting = mass_splitting(scene, dx);
   ParticleArrays p;
-  p.resize(g.size());
-  std::size_t n = 0;
+  p.reserve(g.size());
+  std::int64_t next_id = 0;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const bool inside = i >= x_low && i < x_low + nx && j >= y_low && j < y_low + ny;
       const std::size_t c = g.index(i, j);
-      const Primitive q = gas.to_primitive(
-          {cells.density[c], cells.momentum_x[c], cells.momentum_y[c], cells.energy[c]});
-      p.id[n] = static_cast<std::int64_t>(n);
-      p.x[n] = g.x_center(i);
-      p.y[n] = g.y_center(j);
-      p.vx[n] = q.velocity_x;
-      p.vy[n] = q.velocity_y;
-      const double rx = p.x[n] - radial_center[0], ry = p.y[n] - radial_center[1];
-      const double r = std::hypot(rx, ry);
-      if (scene.sph.radial_velocity != 0.0 && r > 0.0) {
-        p.vx[n] += scene.sph.radial_velocity * rx / r;
-        p.vy[n] += scene.sph.radial_velocity * ry / r;
+      const LatticeSquare square{
+          g.x_center(i), g.y_center(j), dx,
+          gas.to_primitive(
+              {cells.density[c], cells.momentum_x[c], cells.momentum_y[c], cells.energy[c]}),
+          static_cast<std::int8_t>(inside ? ParticleRegion::active : ParticleRegion::boundary),
+          scene.sph.kernel_factor};
+      const std::size_t first = p.size();
+      append_lattice_square(p, square, gas, splitting, next_id);
+      if (scene.sph.radial_velocity == 0.0) continue;
+      for (std::size_t n = first; n < p.size(); ++n) {
+        const double rx = p.x[n] - radial_center[0], ry = p.y[n] - radial_center[1];
+        const double r = std::hypot(rx, ry);
+        if (r > 0.0) {
+          p.vx[n] += scene.sph.radial_velocity * rx / r;
+          p.vy[n] += scene.sph.radial_velocity * ry / r;
+        }
       }
-      p.mass[n] = q.density * dx * dx;
-      p.density[n] = q.density;
-      p.pressure[n] = q.pressure;
-      p.energy[n] = gas.specific_internal_energy(q.density, q.pressure);
-      p.sound_speed[n] = gas.sound_speed(q.density, q.pressure);
-      p.h[n] = scene.sph.kernel_factor * dx;
-      p.region[n] =
-          static_cast<std::int8_t>(inside ? ParticleRegion::active : ParticleRegion::boundary);
-      ++n;
     }
   }
-  p.resize(n);
   return p;
 }
 

@@ -67,6 +67,9 @@ struct ParticleArrays {
   void resize(std::size_t n) {
     for_each_array([n](auto& a) { a.resize(n); });
   }
+  void reserve(std::size_t n) {
+    for_each_array([n](auto& a) { a.reserve(n); });
+  }
 
   /// Appends a copy of particle `source` (every field); returns the new index.
   std::size_t append_copy(std::size_t source) {

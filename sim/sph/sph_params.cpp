@@ -38,7 +38,12 @@ const SectionSpec& sph_section() {
        real_param("radial_velocity", "0.0", "velocity [m/s]",
                   "adds radial_velocity (x - c) / |x - c| to the initial velocities (Noh: -1)"),
        real_array_param("radial_center", 2, k_unset, "length [m]",
-                        "the centre c of radial_velocity; default: the domain centre")},
+                        "the centre c of radial_velocity; default: the domain centre"),
+       real_param("split_mass_ratio", "0.0", "-",
+                  "initial lattice squares heavier than this times the lightest initial gas's "
+                  "rho dx^2 (a blast's charge; the blast scenes use 4) are laid as n x n equal "
+                  "lighter particles; 0 = never split (every particle rho dx^2)",
+                  at_least(0.0, "0 or >= 1"))},
       {}};
   return spec;
 }
@@ -65,6 +70,12 @@ SphParams read_sph_params(SectionReader& in) {
   p.cfl = in.real("cfl");
   p.radial_velocity = in.real("radial_velocity");
   p.radial_center = in.optional_real_array<2>("radial_center");
+  p.split_mass_ratio = in.real("split_mass_ratio");
+  if (p.split_mass_ratio > 0.0 && p.split_mass_ratio < 1.0) {
+    // Below 1 even the lightest gas would be split: every particle finer than asked.
+    in.problem("split_mass_ratio", "split_mass_ratio = " + format_real(p.split_mass_ratio) +
+                                       " must be 0 (never split) or at least 1");
+  }
   return p;
 }
 
@@ -80,6 +91,7 @@ void write_sph_params(const SphParams& p, SectionWriter& out) {
   out.real("cfl", p.cfl);
   out.real("radial_velocity", p.radial_velocity);
   if (p.radial_center) out.reals("radial_center", *p.radial_center);
+  out.real("split_mass_ratio", p.split_mass_ratio);
 }
 
 }  // namespace blast

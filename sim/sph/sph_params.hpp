@@ -51,6 +51,10 @@ struct SphParams {
   /// converging flow until it has more.
   double radial_velocity = 0.0;
   std::optional<std::array<double, 2>> radial_center;
+  /// Initial lattice squares heavier than split_mass_ratio x the lightest initial gas's
+  /// rho dx^2 are laid as n x n equal particles (sph/mass_splitting.hpp); 0 = never (the
+  /// paper's lattice). The blast scenes set 4: their charge is 816 times the air's.
+  double split_mass_ratio = 0.0;
   friend bool operator==(const SphParams&, const SphParams&) = default;
 };
 
