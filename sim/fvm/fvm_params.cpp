@@ -1,5 +1,5 @@
-// The [fvm] section: parameters of the MUSCL-Hancock finite-volume scheme with Colella-Woodward
-// flattening and artificial viscosity. The list below is the single source of the keys, their
+// The [fvm] section: parameters of the unsplit CTU finite-volume scheme (Colella 1990) with
+// Colella-Woodward flattening and artificial viscosity. The list below is the single source of the keys, their
 // defaults (which must agree with FvmParams' member initialisers; a test checks it) and docs.
 #include "fvm/fvm_params.hpp"
 
@@ -10,7 +10,8 @@ namespace blast {
 const SectionSpec& fvm_section() {
   static const SectionSpec spec{
       "fvm",
-      "Finite-volume solver: MUSCL-Hancock with a Riemann solver at every face.",
+      "Finite-volume solver: unsplit second-order CTU (Colella 1990): limited PLM slopes, "
+      "characteristic tracing, transverse corrections and a Riemann solver at every face.",
       false,
       {string_param("riemann", "\"hllc\"", "Riemann solver at the cell faces", {"hllc", "exact"}),
        string_param("limiter", "\"mc4\"",
