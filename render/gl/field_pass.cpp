@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "render/region_colours.hpp"
 
@@ -22,7 +23,11 @@ void main() {
 }
 )";
 
-constexpr const char* k_fragment_shader = R"(#version 330 core
+// Compiled once per combination of the three switches below (LOG_SCALE, SHOW_REGIONS,
+// SHOW_PARTICLES), each a #define in front of this text: llvmpipe runs both sides of a branch
+// even when its condition is a uniform, so a switch tested at run time costs every pixel its
+// code (the log scale's log(), the region fetch) whether it is on or not.
+constexpr const char* k_fragment_shader = R"(
 uniform sampler2D field_cells;     // unit 0: R32F [ny][nx]
 uniform usampler2D cell_regions;   // unit 1: R8UI [ny][nx]
 uniform sampler2D colour_table;    // unit 2: RGBA8 256 x 1
@@ -33,9 +38,6 @@ uniform vec2 cell_scale;
 uniform vec2 cell_offset;
 uniform ivec2 cell_count;
 uniform vec2 value_range;          // low, high; log10 of them on a log scale
-uniform int log_scale;
-uniform int show_regions;
-uniform int show_particles;
 uniform vec4 outside_colour;
 uniform vec4 invalid_colour;
 uniform vec4 active_tint;          // rgb and opacity
@@ -52,10 +54,12 @@ void main() {
   } else {
     float v = texelFetch(field_cells, cell, 0).r;
     bool valid = !isnan(v) && !isinf(v);
+#if LOG_SCALE
+    // Zero and negative values are below any log range: lowest colour.
+    float x = v > 0.0 ? log(v) * 0.43429448190325176 : value_range.x - 1.0;
+#else
     float x = v;
-    if (log_scale == 1) {  // zero and negative values are below any log range: lowest colour
-      x = v > 0.0 ? log(v) * 0.43429448190325176 : value_range.x - 1.0;
-    }
+#endif
     if (valid) {
       float t = (x - value_range.x) / (value_range.y - value_range.x);
       int k = int(clamp(t, 0.0, 1.0) * 255.0 + 0.5);
@@ -63,19 +67,29 @@ void main() {
     } else {
       rgb = invalid_colour.rgb;
     }
-    if (show_regions == 1) {
-      uint r = texelFetch(cell_regions, cell, 0).r;
-      if (r == 1u) rgb = mix(rgb, boundary_tint.rgb, boundary_tint.a);
-      if (r == 2u) rgb = mix(rgb, active_tint.rgb, active_tint.a);
-    }
+#if SHOW_REGIONS
+    uint r = texelFetch(cell_regions, cell, 0).r;
+    if (r == 1u) rgb = mix(rgb, boundary_tint.rgb, boundary_tint.a);
+    if (r == 2u) rgb = mix(rgb, active_tint.rgb, active_tint.a);
+#endif
   }
-  if (show_particles == 1) {
-    vec4 q = texelFetch(particle_layer, ivec2(p), 0);
-    rgb = q.rgb + rgb * (1.0 - q.a);
-  }
+#if SHOW_PARTICLES
+  vec4 q = texelFetch(particle_layer, ivec2(p), 0);
+  rgb = q.rgb + rgb * (1.0 - q.a);
+#endif
   colour = vec4(rgb, 1.0);
 }
 )";
+
+/// The fragment shader of one variant (a FieldPass::Variant bit set).
+std::string fragment_shader(unsigned variant) {
+  auto define = [](const char* name, bool on) {
+    return std::string("#define ") + name + (on ? " 1\n" : " 0\n");
+  };
+  return "#version 330 core\n" + define("LOG_SCALE", (variant & 1u) != 0) +
+         define("SHOW_REGIONS", (variant & 2u) != 0) +
+         define("SHOW_PARTICLES", (variant & 4u) != 0) + k_fragment_shader;
+}
 
 void set_colour(const GlApi& gl, GLint location, Rgba c, float alpha = 1.0f) {
   gl.Uniform4f(location, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, alpha);
@@ -85,7 +99,6 @@ void set_colour(const GlApi& gl, GLint location, Rgba c, float alpha = 1.0f) {
 
 FieldPass::FieldPass(GlContext& context)
     : context_(context),
-      program_(context.gl(), k_vertex_shader, k_fragment_shader),
       vertex_array_(context.gl()),
       framebuffer_(context.gl()),
       cells_(context.gl()),
@@ -135,31 +148,35 @@ void FieldPass::draw(const FieldPassInput& in, Image& image) {
   const int plot_bottom = height - in.plot.y - in.plot.height;
   gl.Viewport(in.plot.x, in.plot.y, in.plot.width, in.plot.height);
 
-  const GLuint p = program_.id();
-  gl.UseProgram(p);
-  gl.Uniform1i(program_.uniform("field_cells"), 0);
-  gl.Uniform1i(program_.uniform("cell_regions"), 1);
-  gl.Uniform1i(program_.uniform("colour_table"), 2);
-  gl.Uniform1i(program_.uniform("particle_layer"), 3);
-  gl.Uniform2f(program_.uniform("plot_origin"), static_cast<float>(in.plot.x),
-               static_cast<float>(plot_bottom));
-  gl.Uniform1f(program_.uniform("image_height"), static_cast<float>(height));
-  gl.Uniform2f(program_.uniform("cell_scale"), static_cast<float>(in.cell_scale_x),
-               static_cast<float>(in.cell_scale_y));
-  gl.Uniform2f(program_.uniform("cell_offset"), static_cast<float>(in.cell_offset_x),
-               static_cast<float>(in.cell_offset_y));
-  gl.Uniform2i(program_.uniform("cell_count"), with_cells ? in.nx : 0, with_cells ? in.ny : 0);
   const bool log = in.scale.scale == ColourScale::log;
-  gl.Uniform2f(program_.uniform("value_range"),
+  const bool show_regions = in.regions && with_cells;
+  const unsigned variant =
+      (log ? 1u : 0u) | (show_regions ? 2u : 0u) | (in.particles ? 4u : 0u);
+  std::unique_ptr<GlProgram>& compiled = programs_[variant];
+  if (!compiled) {
+    compiled = std::make_unique<GlProgram>(gl, k_vertex_shader, fragment_shader(variant));
+  }
+  const GlProgram& program = *compiled;
+  gl.UseProgram(program.id());
+  gl.Uniform1i(program.uniform("field_cells"), 0);
+  gl.Uniform1i(program.uniform("cell_regions"), 1);
+  gl.Uniform1i(program.uniform("colour_table"), 2);
+  gl.Uniform1i(program.uniform("particle_layer"), 3);
+  gl.Uniform2f(program.uniform("plot_origin"), static_cast<float>(in.plot.x),
+               static_cast<float>(plot_bottom));
+  gl.Uniform1f(program.uniform("image_height"), static_cast<float>(height));
+  gl.Uniform2f(program.uniform("cell_scale"), static_cast<float>(in.cell_scale_x),
+               static_cast<float>(in.cell_scale_y));
+  gl.Uniform2f(program.uniform("cell_offset"), static_cast<float>(in.cell_offset_x),
+               static_cast<float>(in.cell_offset_y));
+  gl.Uniform2i(program.uniform("cell_count"), with_cells ? in.nx : 0, with_cells ? in.ny : 0);
+  gl.Uniform2f(program.uniform("value_range"),
                static_cast<float>(log ? std::log10(in.scale.low) : in.scale.low),
                static_cast<float>(log ? std::log10(in.scale.high) : in.scale.high));
-  gl.Uniform1i(program_.uniform("log_scale"), log ? 1 : 0);
-  gl.Uniform1i(program_.uniform("show_regions"), in.regions && with_cells ? 1 : 0);
-  gl.Uniform1i(program_.uniform("show_particles"), in.particles ? 1 : 0);
-  set_colour(gl, program_.uniform("outside_colour"), in.outside);
-  set_colour(gl, program_.uniform("invalid_colour"), in.invalid);
-  set_colour(gl, program_.uniform("active_tint"), k_active_colour, k_active_cell_tint);
-  set_colour(gl, program_.uniform("boundary_tint"), k_boundary_colour, k_boundary_cell_tint);
+  set_colour(gl, program.uniform("outside_colour"), in.outside);
+  set_colour(gl, program.uniform("invalid_colour"), in.invalid);
+  set_colour(gl, program.uniform("active_tint"), k_active_colour, k_active_cell_tint);
+  set_colour(gl, program.uniform("boundary_tint"), k_boundary_colour, k_boundary_cell_tint);
   vertex_array_.bind();
   gl.DrawArrays(GL_TRIANGLES, 0, 3);
   check_gl(gl, "field pass draw");

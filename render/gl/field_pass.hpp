@@ -4,6 +4,7 @@
 // framebuffer (drawn upside down, so that its rows are top-down) is read into the Image.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -36,7 +37,8 @@ struct FieldPassInput {
 
 class FieldPass {
  public:
-  /// Compiles the shaders in `context` (which must stay alive and current while drawing).
+  /// Draws in `context` (which must stay alive and current while drawing); each shader variant
+  /// is compiled on its first use.
   explicit FieldPass(GlContext& context);
   ~FieldPass();
   FieldPass(const FieldPass&) = delete;
@@ -48,7 +50,8 @@ class FieldPass {
 
  private:
   GlContext& context_;
-  GlProgram program_;
+  /// By variant: bit 0 log scale, bit 1 region overlay, bit 2 particles; compiled on first use.
+  std::array<std::unique_ptr<GlProgram>, 8> programs_;
   GlVertexArray vertex_array_;
   GlFramebuffer framebuffer_;
   GlTexture cells_, regions_, colour_table_, particles_;
