@@ -172,6 +172,72 @@ struct Weights {
   }
 }
 
+/// Particles per batch of the small-footprint path: one a lane of a vector.
+constexpr int k_batch = 8;
+
+/// The usual footprint, "small": the support holds 1 to k_side pixel centres along each axis
+/// and the block of k_side x k_side pixels from its first one lies inside the image. A batch of
+/// particles gets its spans, weights and scales lane by lane (one particle a lane, so that
+/// these vectorise across particles), with the very operations of axis_span, axis_weights and
+/// splat_one: the same floats. Its deposit adds the whole block, without a branch on the
+/// support's size: the lanes and rows past the support weigh zero, and adding zero leaves a
+/// pixel as it was, so the bytes are those of the general path (which the determinism test and
+/// the images rely on).
+struct SmallBatch {
+  static constexpr int k_side = k_lanes / 2;
+  enum Kind : int { general = 0, small = 1, empty = 2 };  ///< empty: the weights sum to 0
+  alignas(64) float columns[k_side][k_batch];  ///< [pixel][particle] weights
+  alignas(64) float rows[k_side][k_batch];
+  alignas(32) int column[k_batch], row[k_batch];  ///< the block's lower-left pixel
+  alignas(32) int kind[k_batch];
+  alignas(64) double scale[k_batch];  ///< 1 / (sum of the weights x pixel area)
+};
+
+/// One axis of a particle of a batch (see SmallBatch): its first pixel and weights; false
+/// unless the support is small along this axis.
+[[gnu::always_inline]] inline bool small_axis(float centre, float h, int size, int lane,
+                                              float (&weights)[SmallBatch::k_side][k_batch],
+                                              int& first, float& sum) {
+  constexpr int side = SmallBatch::k_side;
+  // As axis_span: reach, then the first and last pixel centres under the support.
+  const bool positive = h > 0.0f;  // false for NaN
+  const float reach = positive ? static_cast<float>(k_kernel_support) * h : 0.0f;
+  const float lo = std::ceil(centre - reach - 0.5f), hi = std::floor(centre + reach - 0.5f);
+  // & rather than &&: no branch in the loop over a batch (which would keep it from vectorising).
+  const bool small = positive & (lo <= hi) & (hi - lo < static_cast<float>(side)) & (lo >= 0.0f) &
+                     (lo + static_cast<float>(side) <= static_cast<float>(size));
+  const float start = small ? lo : 0.0f;  // in range for the conversion
+  // As axis_weights.
+  const float inv_h = 1.0f / (small ? h : 1.0f);
+  const float base = static_cast<float>(static_cast<int>(start)) + 0.5f - centre;
+  const float count = hi - lo + 1.0f;
+  float w[side];
+  // Unrolled, so that the caller's loop over the particles of a batch vectorises.
+#pragma GCC unroll 4
+  for (int k = 0; k < side; ++k) {
+    const float wk = gaussian_shape((base + static_cast<float>(k)) * inv_h);
+    w[k] = static_cast<float>(k) < count ? wk : 0.0f;
+    weights[k][lane] = w[k];
+  }
+  sum = (w[0] + w[1]) + (w[2] + w[3]);
+  first = static_cast<int>(start);
+  return small;
+}
+
+/// Adds amount x column weight x row weight to the block of particle `lane` of a batch.
+[[gnu::always_inline]] inline void deposit_small(const SmallBatch& batch, int lane, float amount,
+                                                 int width, float* layer) {
+  constexpr int side = SmallBatch::k_side;
+  float columns[side];
+  for (int i = 0; i < side; ++i) columns[i] = batch.columns[i][lane];
+  float* at = layer + static_cast<std::size_t>(batch.row[lane]) * width + batch.column[lane];
+  for (int j = 0; j < side; ++j) {
+    const float row_amount = amount * batch.rows[j][lane];
+    float* dst = at + static_cast<std::size_t>(j) * width;
+    for (int i = 0; i < side; ++i) dst[i] += row_amount * columns[i];
+  }
+}
+
 }  // namespace
 
 void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads) {
@@ -311,6 +377,55 @@ const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in
   auto far_reaching = [&](std::size_t k) {
     return !(static_cast<float>(k_kernel_support) * particles_[k].h_rows < parallel_reach);
   };
+  // Particles [k0, k0 + k_batch): small footprints (the usual case) by the batch path, the
+  // others one by one; the same order, hence the same sums, as splat_one alone.
+  auto splat_batch = [&](std::size_t k0, SmallBatch& batch, Scratch& scratch, bool& any_far) {
+    const PixelParticle* const p = &particles_[k0];
+#pragma omp simd
+    for (int l = 0; l < k_batch; ++l) {
+      int column = 0, row = 0;
+      float column_sum = 0.0f, row_sum = 0.0f;
+      const bool small_c =
+          small_axis(p[l].column, p[l].h_columns, map.width, l, batch.columns, column, column_sum);
+      const bool small_r =
+          small_axis(p[l].row, p[l].h_rows, map.height, l, batch.rows, row, row_sum);
+      const bool weighed = (column_sum > 0.0f) & (row_sum > 0.0f);
+      batch.column[l] = column;
+      batch.row[l] = row;
+      batch.kind[l] = !(small_c & small_r) ? SmallBatch::general
+                      : weighed             ? SmallBatch::small
+                                            : SmallBatch::empty;
+      batch.scale[l] = 1.0 / (static_cast<double>(weighed ? column_sum : 1.0f) *
+                              static_cast<double>(weighed ? row_sum : 1.0f) * pixel_area);
+    }
+    for (int l = 0; l < k_batch; ++l) {
+      const std::size_t k = k0 + static_cast<std::size_t>(l);
+      if (far_reaching(k)) {
+        any_far = true;
+        continue;
+      }
+      if (batch.kind[l] == SmallBatch::empty) continue;
+      if (batch.kind[l] == SmallBatch::small) {
+        const int c_begin = one_channel ? channel_[k] : 0;
+        const int c_end = one_channel ? c_begin + 1 : channels;
+        const float* amount = &amounts_[one_channel ? k : k * channels];
+        bool finite = true;
+        for (int c = c_begin; c < c_end; ++c) {
+          finite = finite && std::isfinite(static_cast<float>(amount[c - c_begin] * batch.scale[l]));
+        }
+        if (finite) {
+          for (int c = c_begin; c < c_end; ++c) {
+            const auto amount_c = static_cast<float>(amount[c - c_begin] * batch.scale[l]);
+            if (amount_c == 0.0f) continue;
+            deposit_small(batch, l, amount_c, map.width, out + static_cast<std::size_t>(c) * plane);
+          }
+          continue;
+        }
+        // Not finite: the general path, whose lanes past the support are not added.
+      }
+      splat_one(k, scratch);
+    }
+  };
 
   bool any_far = false;
   const auto rows = static_cast<std::ptrdiff_t>(channels) * map.height;
@@ -321,6 +436,7 @@ const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in
       std::memset(out + static_cast<std::size_t>(r) * map.width, 0, map.width * sizeof(float));
     }
     Scratch scratch;
+    SmallBatch batch;
     for (int phase = 0; phase < 2; ++phase) {
       // Strips of one parity touch disjoint rows: any thread may take any of them (dynamic:
       // a thread the machine holds up does not hold up the frame), and each pixel still sums
@@ -332,7 +448,9 @@ const SplatLayers& Splatter::splat(const PixelMapping& map, const SplatInput& in
         const std::size_t k0 = band_start_[static_cast<std::size_t>(strip) * strip_bands];
         const std::size_t k1 =
             band_start_[static_cast<std::size_t>(std::min(bands, (strip + 1) * strip_bands))];
-        for (std::size_t k = k0; k < k1; ++k) {
+        std::size_t k = k0;
+        for (; k + k_batch <= k1; k += k_batch) splat_batch(k, batch, scratch, any_far);
+        for (; k < k1; ++k) {
           if (far_reaching(k)) {
             any_far = true;
             continue;
