@@ -267,20 +267,23 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t k0 = in.count * t / threads, k1 = in.count * (t + 1) / threads;
     std::size_t* mine = &counts_[t * bands];
+    int* const band_of = band_of_.data();
+    // The bands (a loop that vectorises), then their counts.
+#pragma omp simd reduction(max : max_reach)
     for (std::size_t k = k0; k < k1; ++k) {
       // A cheap test here (the exact one is the splat's): no pixel within the support's reach
       // (or NaN). The band is the row of the centre, inside the image.
       const PixelParticle p = pixel_particle(k);
       const float reach_c = static_cast<float>(k_kernel_support) * std::max(p.h_columns, 0.0f);
       const float reach_r = static_cast<float>(k_kernel_support) * std::max(p.h_rows, 0.0f);
-      const bool near = p.column + reach_c > -1.0f && p.column - reach_c < width + 1.0f &&
-                        p.row + reach_r > -1.0f && p.row - reach_r < height + 1.0f;
-      band_of_[k] =
-          near ? static_cast<int>(std::clamp(p.row, 0.0f, height - 1.0f)) / k_band_rows : -1;
-      if (near) {
-        ++mine[band_of_[k]];
-        max_reach = std::max(max_reach, reach_r);
-      }
+      const bool near = (p.column + reach_c > -1.0f) & (p.column - reach_c < width + 1.0f) &
+                        (p.row + reach_r > -1.0f) & (p.row - reach_r < height + 1.0f);
+      const float row = near ? std::clamp(p.row, 0.0f, height - 1.0f) : 0.0f;
+      band_of[k] = near ? static_cast<int>(row) / k_band_rows : -1;
+      max_reach = std::max(max_reach, near ? reach_r : 0.0f);
+    }
+    for (std::size_t k = k0; k < k1; ++k) {
+      if (band_of[k] >= 0) ++mine[band_of[k]];
     }
 #pragma omp barrier
 #pragma omp single
@@ -303,7 +306,17 @@ void Splatter::gather(const PixelMapping& map, const SplatInput& in, int threads
       if (band_of_[k] < 0) continue;
       const std::size_t at = mine[band_of_[k]]++;
       particles_[at] = pixel_particle(k);
-      std::copy_n(&in.amounts[k * per_particle], per_particle, &amounts_[at * per_particle]);
+      // Not std::copy_n: a library call for every particle.
+      const float* from = &in.amounts[k * per_particle];
+      float* to = &amounts_[at * per_particle];
+      if (per_particle == 1) {
+        to[0] = from[0];
+      } else if (per_particle == 2) {
+        to[0] = from[0];
+        to[1] = from[1];
+      } else {
+        std::copy_n(from, per_particle, to);
+      }
       if (in.channel) channel_[at] = in.channel[k];
     }
   }
