@@ -53,11 +53,12 @@ target_include_directories(blast_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blast_render PUBLIC blast_sim PRIVATE PkgConfig::BLAST_OSMESA PNG::PNG
                                                            Freetype::Freetype)
 target_compile_options(blast_render PRIVATE ${BLAST_OPT_FLAGS})
-# The splat's loop over a batch of particles vectorises only if GCC may evaluate both sides of
-# a float select (the default, -ftrapping-math, keeps a possibly trapping comparison or
-# conversion behind its branch). No floating-point exception is ever trapped here, and the
-# option changes no result: the same bytes.
-set_source_files_properties(particle_splat.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# The splat's loop over a batch of particles and the layer's loop over pixels vectorise only if
+# GCC may evaluate both sides of a float select (the default, -ftrapping-math, keeps a possibly
+# trapping comparison, division or conversion behind its branch). No floating-point exception
+# is ever trapped here, and the option changes no result: the same bytes.
+set_source_files_properties(particle_splat.cpp particle_layer.cpp PROPERTIES COMPILE_OPTIONS
+                                                                             -fno-trapping-math)
 if(BLAST_EGL_FOUND)
   target_sources(blast_render PRIVATE gl/egl_context.cpp)
   target_link_libraries(blast_render PRIVATE PkgConfig::BLAST_EGL)

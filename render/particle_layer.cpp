@@ -118,30 +118,47 @@ void ParticleLayer::draw_splats(const PixelMapping& map, const ParticleView& p,
   const float* first = splat.values.data();
   const auto pixels = static_cast<std::ptrdiff_t>(plane);
   const auto opacity = static_cast<float>(style.opacity);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < pixels; ++k) {
-    float coverage = first[k];
-    if (by_region) coverage += first[plane + k] + first[2 * plane + k];
-    if (!(coverage > 0.0f)) {
-      std::memset(&layer[static_cast<std::size_t>(k) * 4], 0, 4);  // (the layer is not cleared)
-      continue;
-    }
-    Rgba c;
-    if (by_region) {
+  std::uint8_t* const out = layer.data();  // (the layer is not cleared: every pixel is written)
+  if (by_region) {
+    // The colour is the regions' mean weighed by their coverage. One pixel a vector lane, no
+    // branch: an uncovered pixel (or NaN) gets weights and alpha 0, so bytes 0; a covered one
+    // the float operations of premultiplied(), hence the same bytes as one pixel at a time.
+    const float region_r[3] = {k_region_colour[0].r, k_region_colour[1].r, k_region_colour[2].r};
+    const float region_g[3] = {k_region_colour[0].g, k_region_colour[1].g, k_region_colour[2].g};
+    const float region_b[3] = {k_region_colour[0].b, k_region_colour[1].b, k_region_colour[2].b};
+#pragma omp parallel for simd schedule(static)
+    for (std::ptrdiff_t k = 0; k < pixels; ++k) {
+      const float coverage = first[k] + (first[plane + k] + first[2 * plane + k]);
+      const bool covered = coverage > 0.0f;
+      const float divisor = covered ? coverage : 1.0f;
       float r = 0, g = 0, b = 0;
       for (int ch = 0; ch < 3; ++ch) {
-        const float w = first[ch * plane + k] / coverage;
-        r += w * k_region_colour[ch].r;
-        g += w * k_region_colour[ch].g;
-        b += w * k_region_colour[ch].b;
+        const float w = (covered ? first[ch * plane + k] : 0.0f) / divisor;
+        r += w * region_r[ch];
+        g += w * region_g[ch];
+        b += w * region_b[ch];
       }
-      c = {to_byte(std::min(r, 255.0f)), to_byte(std::min(g, 255.0f)), to_byte(std::min(b, 255.0f)),
-           255};
-    } else {
-      c = style.colormap->at(style.scale.position(first[plane + k] / coverage));
+      const float alpha = opacity * std::min(1.0f, 2.0f * (covered ? coverage : 0.0f));
+      // As premultiplied(): the byte colour, then times alpha.
+      const float r8 = to_byte(std::min(r, 255.0f)), g8 = to_byte(std::min(g, 255.0f)),
+                  b8 = to_byte(std::min(b, 255.0f));
+      out[4 * k] = to_byte(r8 * alpha);
+      out[4 * k + 1] = to_byte(g8 * alpha);
+      out[4 * k + 2] = to_byte(b8 * alpha);
+      out[4 * k + 3] = to_byte(255.0f * alpha);
     }
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < pixels; ++k) {
+    const float coverage = first[k];
+    if (!(coverage > 0.0f)) {
+      std::memset(out + static_cast<std::size_t>(k) * 4, 0, 4);
+      continue;
+    }
+    const Rgba c = style.colormap->at(style.scale.position(first[plane + k] / coverage));
     const auto value = premultiplied(c, opacity * std::min(1.0f, 2.0f * coverage));
-    std::memcpy(&layer[static_cast<std::size_t>(k) * 4], value.data(), 4);
+    std::memcpy(out + static_cast<std::size_t>(k) * 4, value.data(), 4);
   }
 }
 
