@@ -149,6 +149,36 @@ void ParticleLayer::draw_splats(const PixelMapping& map, const ParticleView& p,
     }
     return;
   }
+  const ColourScaleMap& scale = style.scale;
+  if (scale.scale == ColourScale::linear) {
+    // The field's mean, through Colormap::at(scale.position(...)) as one pixel a vector lane,
+    // without a branch (as the region colouring above): the same bytes.
+    float table_r[Colormap::k_size], table_g[Colormap::k_size], table_b[Colormap::k_size];
+    for (int i = 0; i < Colormap::k_size; ++i) {
+      const Rgba c = style.colormap->table()[i];
+      table_r[i] = c.r;
+      table_g[i] = c.g;
+      table_b[i] = c.b;
+    }
+    const double low = scale.low, span = scale.high - scale.low;
+    constexpr auto top = static_cast<double>(Colormap::k_size - 1);
+#pragma omp parallel for simd schedule(static)
+    for (std::ptrdiff_t k = 0; k < pixels; ++k) {
+      const float coverage = first[k];
+      const bool covered = coverage > 0.0f;
+      const float mean = (covered ? first[plane + k] : 0.0f) / (covered ? coverage : 1.0f);
+      const double t = (static_cast<double>(mean) - low) / span;  // ColourScaleMap::position
+      // Colormap::index: NaN and t <= 0 give entry 0, t >= 1 the last.
+      const double entry = !(t > 0.0) ? 0.0 : t >= 1.0 ? top : t * top + 0.5;
+      const int i = static_cast<int>(entry);
+      const float alpha = opacity * std::min(1.0f, 2.0f * (covered ? coverage : 0.0f));
+      out[4 * k] = to_byte(table_r[i] * alpha);
+      out[4 * k + 1] = to_byte(table_g[i] * alpha);
+      out[4 * k + 2] = to_byte(table_b[i] * alpha);
+      out[4 * k + 3] = to_byte(255.0f * alpha);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < pixels; ++k) {
     const float coverage = first[k];

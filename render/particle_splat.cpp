@@ -7,7 +7,10 @@
 //   2. per particle, the 1D Gaussian weights of the columns and of the rows of its support and
 //      their sums (the kernel is a product, so this is O(width + height), not O(width x height));
 //      supports of up to 4 or 8 pixels per axis (the usual case: h of a pixel or less) in
-//      fixed-size arrays, branch-free, and added to the image a whole vector a row;
+//      fixed-size arrays, branch-free, and added to the image a whole vector a row; those of
+//      at most 4 pixel centres per axis, the most common, in batches of 8 particles (SmallBatch:
+//      spans and weights one particle a vector lane, then a fixed 4 x 4 block each), with the
+//      same floats as one at a time;
 //   3. the bands grouped in strips of rows taller than twice the particles' reach: all even
 //      strips in parallel, then all odd ones, so that no two threads ever write one pixel and
 //      every pixel sums its particles in one order, whatever the thread count (the same bytes
