@@ -86,21 +86,35 @@ std::int64_t corrected_row_with(const FaceStateRow traced, const FaceFluxRow acr
                                 const FaceFluxRow across_high, double dt_over_2d_across,
                                 const IdealGas gas, int begin, int end, const FaceStateRow out) {
   const double h = dt_over_2d_across;
+  const double gamma_minus_1 = gas.gamma - 1.0;
+  const double inverse_gamma_minus_1 = 1.0 / gamma_minus_1;
   std::int64_t fallbacks = 0;
 #pragma omp simd reduction(+ : fallbacks)
   for (int i = begin; i < end; ++i) {
     // Step 7 in the face frame: the x slots of Primitive and Conserved hold the normal, the y
     // slots the tangential components. The other axis's normal momentum flux is this face's
-    // tangential one and vice versa.
+    // tangential one and vice versa. IdealGas::to_conserved and to_primitive, with one division
+    // (1 / rho) instead of three: divisions bound this loop.
     const RiemannState state = traced.at(i);
-    Conserved c = gas.to_conserved(
-        {state.density, state.normal_velocity, state.tangential_velocity, state.pressure});
-    c.density -= h * (across_high.mass[i] - across_low.mass[i]);
-    c.momentum_x -= h * (across_high.tangential_momentum[i] - across_low.tangential_momentum[i]);
-    c.momentum_y -= h * (across_high.normal_momentum[i] - across_low.normal_momentum[i]);
-    c.energy -= h * (across_high.energy[i] - across_low.energy[i]);
-    const Primitive p = gas.to_primitive(c);
-    const RiemannState result{p.density, p.velocity_x, p.velocity_y, p.pressure};
+    const double kinetic = 0.5 * state.density *
+                           (state.normal_velocity * state.normal_velocity +
+                            state.tangential_velocity * state.tangential_velocity);
+    const double density = state.density - h * (across_high.mass[i] - across_low.mass[i]);
+    const double normal_momentum =
+        state.density * state.normal_velocity -
+        h * (across_high.tangential_momentum[i] - across_low.tangential_momentum[i]);
+    const double tangential_momentum =
+        state.density * state.tangential_velocity -
+        h * (across_high.normal_momentum[i] - across_low.normal_momentum[i]);
+    const double energy = (state.pressure * inverse_gamma_minus_1 + kinetic) -
+                          h * (across_high.energy[i] - across_low.energy[i]);
+    const double inverse_density = 1.0 / density;
+    const double normal_velocity = normal_momentum * inverse_density;
+    const double tangential_velocity = tangential_momentum * inverse_density;
+    const double corrected_kinetic =
+        0.5 * (normal_momentum * normal_velocity + tangential_momentum * tangential_velocity);
+    const RiemannState result{density, normal_velocity, tangential_velocity,
+                              gamma_minus_1 * (energy - corrected_kinetic)};
     const bool ok = physical(result);
     out.set(i, choose(ok, result, state));
     if constexpr (kCounted) fallbacks += static_cast<std::int64_t>(!ok);
@@ -115,10 +129,12 @@ void flattening_1d_row(const double* pressure, const double* normal_velocity, st
   const double* p = pressure;
   const double* u = normal_velocity;
   const std::ptrdiff_t s = offset;
+  const FlatteningParams fp = params;
+  const double inverse_z_range = 1.0 / (fp.z1 - fp.z0);
 #pragma omp simd
   for (int i = begin; i < end; ++i) {
-    out[i] =
-        flattening_1d(p[i - 2 * s], p[i - s], p[i + s], p[i + 2 * s], u[i - s], u[i + s], params);
+    out[i] = flattening_1d(p[i - 2 * s], p[i - s], p[i + s], p[i + 2 * s], u[i - s], u[i + s], fp,
+                           inverse_z_range);
   }
 }
 
@@ -169,10 +185,11 @@ void corner_divergence_row(const double* velocity_x, const double* velocity_y,
   const double* u = velocity_x;
   const double* v = velocity_y;
   const std::ptrdiff_t sy = stride;
+  const double half_over_dx = 0.5 / dx, half_over_dy = 0.5 / dy;  // no division per cell
 #pragma omp simd
   for (int i = begin; i < end; ++i) {
-    const double du_dx = 0.5 * ((u[i] - u[i - 1]) + (u[i - sy] - u[i - sy - 1])) / dx;
-    const double dv_dy = 0.5 * ((v[i] - v[i - sy]) + (v[i - 1] - v[i - 1 - sy])) / dy;
+    const double du_dx = half_over_dx * ((u[i] - u[i - 1]) + (u[i - sy] - u[i - sy - 1]));
+    const double dv_dy = half_over_dy * ((v[i] - v[i - sy]) + (v[i - 1] - v[i - 1 - sy]));
     out[i] = du_dx + dv_dy;
   }
 }

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "riemann/riemann_types.hpp"
 
@@ -61,15 +62,17 @@ struct FlatteningParams {
 /// One-directional flattening coefficient of a cell (Colella & Woodward 1984, eqs. 4.1-4.3):
 /// 1 (no flattening) away from strong shocks, falling to 0 where the pressure jump across the cell
 /// is steep compared with the jump across the wider stencil and the flow compresses.
+/// `inverse_z_range` is 1 / (z1 - z0), which a row computes once.
 [[nodiscard]] BLAST_VECTOR_INLINE double flattening_1d(double p_m2, double p_m1, double p_p1,
                                                        double p_p2, double u_m1, double u_p1,
-                                                       const FlatteningParams& params) {
+                                                       const FlatteningParams& params,
+                                                       double inverse_z_range) {
   const double jump = std::abs(p_p1 - p_m1);
   const double wide_jump = std::max(std::abs(p_p2 - p_m2), 1.0e-300);
   const double z = jump / wide_jump;
   const bool compressing = u_m1 - u_p1 > 0.0;
   const bool strong = jump / std::min(p_p1, p_m1) > params.delta;
-  const double flattened = std::clamp(1.0 - (z - params.z0) / (params.z1 - params.z0), 0.0, 1.0);
+  const double flattened = std::clamp(1.0 - (z - params.z0) * inverse_z_range, 0.0, 1.0);
   return compressing & strong ? flattened : 1.0;
 }
 
@@ -103,19 +106,26 @@ struct TracedFaceStates {
   const double u = q.normal_velocity;
   // Eigenvalues of the primitive-variable Jacobian: u - c, u (entropy), u (shear), u + c.
   const double lambda[4] = {u - c, u, u, u + c};
+  // The three quotients the waves need, each divided once: divisions are the slowest part of
+  // the row loop. (0.5 rho / c and 0.5 (dp / c^2) equal (-)0.5 rho / c and 0.5 dp / c^2 bit for
+  // bit; amount c_over_rho rounds differently from (amount c) / rho, by an ulp or so.)
+  const double half_rho_over_c = 0.5 * q.density / c;
+  const double pressure_over_c2 = slope.pressure / c2;
+  const double half_pressure_over_c2 = 0.5 * pressure_over_c2;
+  const double c_over_rho = c / q.density;
   // Wave strengths beta_m = l_m . slope (left eigenvectors on (rho, u_n, u_t, p)).
   const double beta_acoustic_minus =
-      -0.5 * q.density / c * slope.normal_velocity + 0.5 * slope.pressure / c2;
-  const double beta_entropy = slope.density - slope.pressure / c2;
+      -half_rho_over_c * slope.normal_velocity + half_pressure_over_c2;
+  const double beta_entropy = slope.density - pressure_over_c2;
   const double beta_shear = slope.tangential_velocity;
-  const double beta_acoustic_plus =
-      0.5 * q.density / c * slope.normal_velocity + 0.5 * slope.pressure / c2;
+  const double beta_acoustic_plus = half_rho_over_c * slope.normal_velocity + half_pressure_over_c2;
   const double beta[4] = {beta_acoustic_minus, beta_entropy, beta_shear, beta_acoustic_plus};
 
   // Starts from the reference state q + factor * slope and adds back amount_m times the right
   // eigenvector r_m of every wave m that moves toward the face (toward[m]), in the order m = 0..3:
   //   r_0 = (1, -c/rho, 0, c^2), r_1 = (1, 0, 0, 0), r_2 = (0, 0, 1, 0), r_3 = (1, c/rho, 0, c^2).
-  auto face_state = [&](double factor, double reference_speed, const bool toward[4]) {
+  auto face_state = [&]<bool kHigh>(std::bool_constant<kHigh>, double factor,
+                                   double reference_speed, const bool toward[4]) {
     double amount[4];
     for (int m = 0; m < 4; ++m) {
       amount[m] = 0.5 * dt_over_dx * (reference_speed - lambda[m]) * beta[m];
@@ -124,16 +134,20 @@ struct TracedFaceStates {
                    q.normal_velocity + factor * slope.normal_velocity,
                    q.tangential_velocity + factor * slope.tangential_velocity,
                    q.pressure + factor * slope.pressure};
-    s.density = toward[0] ? s.density + amount[0] : s.density;
-    s.normal_velocity =
-        toward[0] ? s.normal_velocity - amount[0] * c / q.density : s.normal_velocity;
-    s.pressure = toward[0] ? s.pressure + amount[0] * c2 : s.pressure;
+    if constexpr (kHigh) {  // wave 3 is the reference: reference_speed - lambda[3] = 0
+      s.density = toward[0] ? s.density + amount[0] : s.density;
+      s.normal_velocity =
+          toward[0] ? s.normal_velocity - amount[0] * c_over_rho : s.normal_velocity;
+      s.pressure = toward[0] ? s.pressure + amount[0] * c2 : s.pressure;
+    }
     s.density = toward[1] ? s.density + amount[1] : s.density;
     s.tangential_velocity = toward[2] ? s.tangential_velocity + amount[2] : s.tangential_velocity;
-    s.density = toward[3] ? s.density + amount[3] : s.density;
-    s.normal_velocity =
-        toward[3] ? s.normal_velocity + amount[3] * c / q.density : s.normal_velocity;
-    s.pressure = toward[3] ? s.pressure + amount[3] * c2 : s.pressure;
+    if constexpr (!kHigh) {  // wave 0 is the reference: reference_speed - lambda[0] = 0
+      s.density = toward[3] ? s.density + amount[3] : s.density;
+      s.normal_velocity =
+          toward[3] ? s.normal_velocity + amount[3] * c_over_rho : s.normal_velocity;
+      s.pressure = toward[3] ? s.pressure + amount[3] * c2 : s.pressure;
+    }
     return s;
   };
 
@@ -142,14 +156,16 @@ struct TracedFaceStates {
   const double lambda_max = std::max(lambda[3], 0.0);
   const bool toward_high[4] = {lambda[0] >= 0.0, lambda[1] >= 0.0, lambda[2] >= 0.0,
                                lambda[3] >= 0.0};
-  faces.high_face_left = face_state(0.5 * (1.0 - dt_over_dx * lambda_max), lambda[3], toward_high);
+  faces.high_face_left =
+      face_state(std::true_type{}, 0.5 * (1.0 - dt_over_dx * lambda_max), lambda[3], toward_high);
   // Low face: reference wave u - c; add back the waves that move left. A standing wave
   // (lambda = 0) is added back on both faces: it then gives exactly q -/+ slope / 2 on each, and
   // the tracing stays mirror-symmetric (Pyro2 takes lambda < 0 here, which is not).
   const double lambda_min = std::min(lambda[0], 0.0);
   const bool toward_low[4] = {lambda[0] <= 0.0, lambda[1] <= 0.0, lambda[2] <= 0.0,
                               lambda[3] <= 0.0};
-  faces.low_face_right = face_state(-0.5 * (1.0 + dt_over_dx * lambda_min), lambda[0], toward_low);
+  faces.low_face_right =
+      face_state(std::false_type{}, -0.5 * (1.0 + dt_over_dx * lambda_min), lambda[0], toward_low);
   return faces;
 }
 

@@ -310,12 +310,27 @@ int main(int argc, char** argv) {
       const double scale = std::max(std::abs(stored[k]), 1e-300);
       max_relative = std::max(max_relative, std::abs(result[k] - stored[k]) / scale);
     }
+    // Per field (rho, rho u, rho v, E): the largest difference relative to the field's largest
+    // magnitude, which a value near zero (a momentum on a symmetry line) does not blow up.
+    const std::size_t cells = (n - counters) / 4;
+    double field_relative[4] = {};
+    for (int v = 0; v < 4; ++v) {
+      double largest = 1e-300, largest_difference = 0.0;
+      for (std::size_t k = v * cells; k < (v + 1) * cells; ++k) {
+        largest = std::max(largest, std::abs(stored[k]));
+        largest_difference = std::max(largest_difference, std::abs(result[k] - stored[k]));
+      }
+      field_relative[v] = largest_difference / largest;
+    }
     if (cells_differing == 0) {
       std::printf("  identical\n");
     } else {
       ++differing;
-      std::printf("  DIFFERS in %zu values, max relative difference %.3e\n", cells_differing,
-                  max_relative);
+      std::printf(
+          "  DIFFERS in %zu values, max relative difference %.3e, relative to the field's "
+          "largest (rho, mx, my, E) %.1e %.1e %.1e %.1e\n",
+          cells_differing, max_relative, field_relative[0], field_relative[1], field_relative[2],
+          field_relative[3]);
     }
   }
   return differing == 0 ? 0 : 1;
