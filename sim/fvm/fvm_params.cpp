@@ -1,6 +1,7 @@
 // The [fvm] section: parameters of the unsplit CTU finite-volume scheme (Colella 1990) with
-// Colella-Woodward flattening and artificial viscosity. The list below is the single source of the keys, their
-// defaults (which must agree with FvmParams' member initialisers; a test checks it) and docs.
+// Colella-Woodward flattening and artificial viscosity. The list below is the single source of the
+// keys, their defaults (which must agree with FvmParams' member initialisers; a test checks it) and
+// docs.
 #include "fvm/fvm_params.hpp"
 
 #include "scene/section_io.hpp"

@@ -1,10 +1,10 @@
 // See hybrid_simulation.hpp. Step numbers refer to the list there.
 #include "hybrid/hybrid_simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <algorithm>
 
 #include "domain/symmetry.hpp"
 #include "fvm/health_check.hpp"
@@ -12,8 +12,8 @@
 #include "hybrid/coupling_regions.hpp"
 #include "hybrid/grid_transfer.hpp"
 #include "hybrid/injection_map.hpp"
-#include "sph/mass_splitting.hpp"
 #include "run/fvm_simulation.hpp"
+#include "sph/mass_splitting.hpp"
 #include "sph/sph_simulation.hpp"
 
 namespace blast {
@@ -148,10 +148,13 @@ HybridSimulation::HybridSimulation(const Scene& scene)
           const auto& site = sites[static_cast<std::size_t>(b * params_.beta + a)];
           const std::size_t k = fine.index(i * params_.beta + a, j * params_.beta + b);
           const sph::LatticeSquare square{
-              site[0], site[1], spacing_,
+              site[0],
+              site[1],
+              spacing_,
               gas.to_primitive({lattice.density[k], lattice.momentum_x[k], lattice.momentum_y[k],
                                 lattice.energy[k]}),
-              cell == kCellActive ? kActive : kBoundary, scene.sph.kernel_factor};
+              cell == kCellActive ? kActive : kBoundary,
+              scene.sph.kernel_factor};
           const int laid = sph::append_lattice_square(particles, square, gas, splitting, next_id_);
           if (cell == kCellActive) counters_.injected += laid;
         }
@@ -179,8 +182,7 @@ const sph::ParticleArrays* HybridSimulation::particle_arrays() const {
 std::vector<std::int8_t> HybridSimulation::current_regions() const {
   const GridGeometry& g = fvm_.geometry();
   return hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
-                                  params_.active_width, params_.boundary_width,
-                                  params_.gap_fill);
+                                  params_.active_width, params_.boundary_width, params_.gap_fill);
 }
 
 double HybridSimulation::stable_time_step() {
@@ -209,8 +211,7 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
     // Only cells that were active and stay active keep particles: a cell that just became
     // active gets a fresh lattice with its whole content below, even if a few ring particles
     // drifted into it (it would otherwise stay nearly empty).
-    const bool in_active = cell >= 0 &&
-                           new_region[static_cast<std::size_t>(cell)] == kCellActive &&
+    const bool in_active = cell >= 0 && new_region[static_cast<std::size_t>(cell)] == kCellActive &&
                            region_[static_cast<std::size_t>(cell)] == kCellActive;
     if (!in_active) {
       if (p.region[n] != kBoundary) ++left_sph;
@@ -296,15 +297,16 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
     e.push_back(p.energy[n]);
   }
   const hybrid::Deposit d =
-      hybrid::deposit_particles(g, {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
-                                    pr.data(), m.data(), e.data()},
+      hybrid::deposit_particles(g,
+                                {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
+                                 pr.data(), m.data(), e.data()},
                                 deposit_wrap_);
 
   ConservedFields& u = fvm_.conserved();
   // A cell takes the particles' values where their tent weights cover it (a full lattice gives
   // beta^2); cells the particles have left keep the FVM's values.
   const double covered = 0.25 * params_.beta * params_.beta;
-  std::vector<std::size_t> cells;          // grid index of each updated cell
+  std::vector<std::size_t> cells;  // grid index of each updated cell
   std::vector<Conserved> fvm_state, sph_state;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
@@ -345,8 +347,8 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
 void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
                                         const std::vector<Conserved>& sph_state,
                                         std::vector<Conserved>& updated) {
-  for (double Conserved::*q : {&Conserved::density, &Conserved::momentum_x,
-                               &Conserved::momentum_y, &Conserved::energy}) {
+  for (double Conserved::*q :
+       {&Conserved::density, &Conserved::momentum_x, &Conserved::momentum_y, &Conserved::energy}) {
     double missing = 0.0, excess = 0.0, deficit = 0.0;  // missing = FVM - SPH total
     for (std::size_t n = 0; n < fvm_state.size(); ++n) {
       const double difference = fvm_state[n].*q - sph_state[n].*q;
@@ -383,8 +385,8 @@ void HybridSimulation::correct_active_particles(const std::vector<std::size_t>& 
   };
   std::vector<Change> change(static_cast<std::size_t>(g.nx) * g.ny);
   const auto internal = [](const Conserved& c) {
-    return (c.energy - 0.5 * (c.momentum_x * c.momentum_x + c.momentum_y * c.momentum_y) /
-                           c.density) /
+    return (c.energy -
+            0.5 * (c.momentum_x * c.momentum_x + c.momentum_y * c.momentum_y) / c.density) /
            c.density;
   };
   for (std::size_t n = 0; n < cells.size(); ++n) {
@@ -469,7 +471,8 @@ std::vector<PlanItem> HybridSimulation::plan() const {
            << " thresholds (rho " << params_.density_threshold << ", v "
            << params_.velocity_threshold << ", p " << params_.pressure_threshold
            << "), active width " << params_.active_width << ", boundary width "
-           << params_.boundary_width << ", gap fill " << params_.gap_fill << ", deposit " << hybrid_deposit_name(params_.deposit);
+           << params_.boundary_width << ", gap fill " << params_.gap_fill << ", deposit "
+           << hybrid_deposit_name(params_.deposit);
   return {{"hybrid grid", grid.str()},
           {"hybrid particles", sph.str()},
           {"hybrid coupling", coupling.str()}};
@@ -522,8 +525,8 @@ void HybridSimulation::restore(const StateSnapshot& snapshot) {
   sph::ParticleArrays p = sph::particles_from_snapshot(*snapshot.particles);
   next_id_ = *std::max_element(p.id.begin(), p.id.end()) + 1;
   if (!sph_) {
-    sph_ = std::make_unique<sph::GsphSolver>(p, sph_box(scene_), IdealGas{scene_.gamma},
-                                             scene_.sph);
+    sph_ =
+        std::make_unique<sph::GsphSolver>(p, sph_box(scene_), IdealGas{scene_.gamma}, scene_.sph);
     sph_->set_frozen_drift(true);
   }
   sph_->restore(std::move(p));

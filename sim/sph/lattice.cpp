@@ -83,7 +83,9 @@ ParticleArrays make_lattice(const Scene& scene, const Domain& d) {
       const bool inside = i >= x_low && i < x_low + nx && j >= y_low && j < y_low + ny;
       const std::size_t c = g.index(i, j);
       const LatticeSquare square{
-          g.x_center(i), g.y_center(j), dx,
+          g.x_center(i),
+          g.y_center(j),
+          dx,
           gas.to_primitive(
               {cells.density[c], cells.momentum_x[c], cells.momentum_y[c], cells.energy[c]}),
           static_cast<std::int8_t>(inside ? ParticleRegion::active : ParticleRegion::boundary),

@@ -1,9 +1,10 @@
 // Splitting heavy lattice squares (sph/mass_splitting.hpp): the split count, exact mass,
 // momentum and energy of every square and of the whole lattice, the sub-lattice geometry, and
 // the [sph] split_mass_ratio key's validation.
-#include <catch2/catch.hpp>
+#include "sph/mass_splitting.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -12,7 +13,6 @@
 #include "run/simulation.hpp"
 #include "scene/scene_parser.hpp"
 #include "sph/lattice.hpp"
-#include "sph/mass_splitting.hpp"
 
 using namespace blast;
 
@@ -70,11 +70,11 @@ TEST_CASE("split factor: n = ceil(sqrt(m / (ratio m_ref))) above the ratio, 1 be
           "[sph][splitting]") {
   const sph::MassSplitting split{2.0, 4.0};  // m_ref = 2, ratio 4: split above m = 8
   CHECK(split.factor(2.0) == 1);
-  CHECK(split.factor(8.0) == 1);         // exactly the ratio: kept
-  CHECK(split.factor(8.0001) == 2);      // just above: 2 x 2 of ~2.0 m_ref
-  CHECK(split.factor(32.0) == 2);        // exactly 4 ratio m_ref: 2 x 2 of the ratio itself
+  CHECK(split.factor(8.0) == 1);     // exactly the ratio: kept
+  CHECK(split.factor(8.0001) == 2);  // just above: 2 x 2 of ~2.0 m_ref
+  CHECK(split.factor(32.0) == 2);    // exactly 4 ratio m_ref: 2 x 2 of the ratio itself
   CHECK(split.factor(32.001) == 3);
-  CHECK(split.factor(2.0 * 816.3) == 15);  // the 1 kt charge: ceil(sqrt(204.1)) = 15
+  CHECK(split.factor(2.0 * 816.3) == 15);                // the 1 kt charge: ceil(sqrt(204.1)) = 15
   CHECK(sph::MassSplitting{2.0, 0.0}.factor(1e9) == 1);  // 0: never split
   // After the split no particle is heavier than the ratio allows.
   for (double mass : {9.0, 50.0, 333.0, 1632.6, 1e5}) {
@@ -87,8 +87,12 @@ TEST_CASE("split factor: n = ceil(sqrt(m / (ratio m_ref))) above the ratio, 1 be
 TEST_CASE("a split square keeps its mass, momentum and energy on a centred sub-lattice",
           "[sph][splitting]") {
   const IdealGas gas{1.4};
-  const sph::LatticeSquare square{0.3, -0.1, 0.2, Primitive{500.0, 3.0, -4.0, 1e12},
-                                  static_cast<std::int8_t>(ParticleRegion::active), 1.5};
+  const sph::LatticeSquare square{0.3,
+                                  -0.1,
+                                  0.2,
+                                  Primitive{500.0, 3.0, -4.0, 1e12},
+                                  static_cast<std::int8_t>(ParticleRegion::active),
+                                  1.5};
   const double m_ref = 1.225 * 0.2 * 0.2;
   sph::ParticleArrays p;
   std::int64_t next_id = 10;

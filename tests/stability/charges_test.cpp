@@ -1,7 +1,11 @@
 // The paper's charges (Myers et al. 2024, Table 1; scenes/blast-1kt-*.toml, blast-10kt-*.toml):
 // 1 kt (pressure ratio 2e8 to the ambient) and 10 kt (1.2e9), FVM, SPH and hybrid at the
 // shipped (full) resolution, for the first 200 steps of the Eq. 25 schedule
-// (dt_n = dt_initial n^2 until 18 us, then CFL). Each must stay physical in every cell and
+// (dt_n = dt_initial n^2 until 18 us, then CFL); the hybrid's steps are its coarse FVM steps,
+// each sub-cycled by many SPH steps, so that 200 of them reach 655 us for 1 kt and 191 us for
+// 10 kt (over 10 min each of the suite's time): it runs 200 steps or to 100 us (1 kt) / 50 us
+// (10 kt), whichever comes first, about where the stand-alone SPH's 200 steps end (134 us and
+// 46 us). Each must stay physical in every cell and
 // particle and keep its energy: the ambient gas at the open edges is at rest, so nothing flows
 // out, and what the growing domains (FVM, SPH) add is ambient gas.
 #include <catch2/catch.hpp>
@@ -48,9 +52,13 @@ double covered_area(const Simulation& simulation, double spacing) {
   return active * spacing * spacing;
 }
 
-void check_charge(const std::string& file) {
+void check_charge(const std::string& file, double end_time = 0.0) {
   Scene scene = load_scene(std::string(BLAST_SOURCE_DIR) + "/scenes/" + file);
   scene.time.max_steps = 200;
+  if (end_time > 0.0) {
+    scene.time.end_time = end_time;
+    scene.output.times.clear();
+  }
   auto simulation = make(scene);
   const double spacing = scene.method == Method::sph && scene.sph.particle_spacing
                              ? *scene.sph.particle_spacing
@@ -61,14 +69,19 @@ void check_charge(const std::string& file) {
   const RunSummary summary = run_simulation(scene, *simulation, {});
   INFO(file << ": " << summary.outcome.failure);
   REQUIRE(summary.outcome.failure.empty());
-  REQUIRE(summary.steps == 200);
+  if (end_time > 0.0) {
+    REQUIRE((summary.steps == 200 || summary.time == end_time));
+  } else {
+    REQUIRE(summary.steps == 200);
+  }
   require_physical(*simulation);
   const Totals after = simulation->totals();
   const double added = ambient_energy * (covered_area(*simulation, spacing) - area_before);
   const double energy_change = std::abs((after.energy - added) / before.energy - 1.0);
   const double raw_change = std::abs(after.energy / before.energy - 1.0);
-  std::cout << file << ": 200 steps to t = " << summary.time << " s, relative energy change "
-            << energy_change << " (" << raw_change << " before the added ambient gas)\n";
+  std::cout << file << ": " << summary.steps << " steps to t = " << summary.time
+            << " s, relative energy change " << energy_change << " (" << raw_change
+            << " before the added ambient gas)\n";
   CHECK(energy_change < 1e-9);
 }
 
@@ -84,18 +97,17 @@ TEST_CASE("the 1 kt and 10 kt charges, SPH: 200 steps of the Eq. 25 schedule", "
   check_charge("blast-10kt-sph.toml");
 }
 
-// Measured: FVM 1 kt to 9.3e-5 s, 10 kt to 3.6e-5 s, energy to 5e-15 and 9e-16 once the grown
-// ambient gas is counted; SPH 1 kt to 1.2e-4 s, 10 kt to 4.5e-5 s, 1.3e-12 and 3.7e-14;
-// hybrid 1 kt to 4.3e-4 s, 2.2e-16.
-TEST_CASE("the 1 kt charge, hybrid: 200 steps of the Eq. 25 schedule", "[stability][hybrid]") {
-  check_charge("blast-1kt-hybrid.toml");
+// Measured: FVM 1 kt to 9.3e-5 s, 10 kt to 3.6e-5 s, energy to 4.9e-15 and 1.1e-14 once the
+// grown ambient gas is counted; SPH 1 kt to 1.3e-4 s, 10 kt to 4.6e-5 s, 1.5e-12 and 6.6e-14;
+// hybrid (200 steps) 1 kt to 6.5e-4 s, 10 kt to 1.9e-4 s, 8.9e-16 and 1.6e-15. Before the
+// charge's particles were split ([sph] split_mass_ratio), the 10 kt hybrid stopped non-physical
+// after step 86 (t = 6.74 us: cell (60, 57), pressure -7.8e8 Pa, velocity 7.6e5 m/s).
+TEST_CASE("the 1 kt charge, hybrid: 200 steps of the Eq. 25 schedule or 100 us",
+          "[stability][hybrid]") {
+  check_charge("blast-1kt-hybrid.toml", 100e-6);
 }
 
-// Fails: the 10 kt hybrid stops with a non-physical state after step 86 (t = 6.74e-6 s,
-// dt 2.31e-7 s): cell (60, 57) at (-1.6, -4) m, density 7.22 kg/m^3, pressure -7.84e8 Pa,
-// velocity (-3.4e5, -6.8e5) m/s, 8 bad cells in all. [!mayfail] until the hybrid survives it;
-// the FVM and SPH alone run the same 200 steps physical.
-TEST_CASE("the 10 kt charge, hybrid: 200 steps of the Eq. 25 schedule",
-          "[stability][hybrid][!mayfail]") {
-  check_charge("blast-10kt-hybrid.toml");
+TEST_CASE("the 10 kt charge, hybrid: 200 steps of the Eq. 25 schedule or 50 us",
+          "[stability][hybrid]") {
+  check_charge("blast-10kt-hybrid.toml", 50e-6);
 }
