@@ -1,13 +1,9 @@
 // The state tools as a user meets them: `blast run --resume`, `blast inspect`, on good and bad
 // files, through the real executable.
-#include <sys/wait.h>
-
-#include <array>
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <fstream>
-#include <sstream>
 
+#include "../blast_process.hpp"
 #include "io/state_directory.hpp"
 #include "io/state_reader.hpp"
 #include "io_test_util.hpp"
@@ -16,23 +12,6 @@ using namespace blast;
 using namespace blast::test;
 
 namespace {
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
-Result run_blast(const std::string& arguments) {
-  const std::string command = "'" BLAST_EXECUTABLE "' " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
 
 std::vector<std::string> lines(const fs::path& path) {
   std::ifstream in(path);
@@ -63,7 +42,7 @@ TEST_CASE("blast run --resume continues a run to a bit-identical end, probes app
     std::ofstream(dir / "io-blast.toml") << text;
   }
   const std::string scene = (dir / "io-blast.toml").string();
-  Result r = run_blast("run " + scene + " --quiet --output " + (dir / "whole").string());
+  BlastResult r = run_blast("run " + scene + " --quiet --output " + (dir / "whole").string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   // Stopped by max_steps between outputs; its last state is where the resumed run starts.
@@ -104,7 +83,7 @@ TEST_CASE("a fresh blast run replaces the earlier run's states and probes in its
   }
   const std::string scene = (dir / "io-blast.toml").string();
   const std::string output = " --quiet --output " + (dir / "runs").string();
-  Result r = run_blast("run " + scene + output);
+  BlastResult r = run_blast("run " + scene + output);
   REQUIRE(r.exit_code == 0);
   const fs::path run = dir / "runs" / "io-blast";
   const auto first = list_state_files(run / "states");
@@ -129,8 +108,8 @@ TEST_CASE("a fresh blast run replaces the earlier run's states and probes in its
 TEST_CASE("blast inspect summarises a state and names what is wrong with a bad file", "[io]") {
   const fs::path dir = fresh_directory("cli-inspect");
   std::ofstream(dir / "io-blast.toml") << blast_scene_text("primitives = true\n");
-  Result r = run_blast("run " + (dir / "io-blast.toml").string() + " --quiet --output " +
-                       dir.string() + " --set time.max_steps=3");
+  BlastResult r = run_blast("run " + (dir / "io-blast.toml").string() + " --quiet --output " +
+                            dir.string() + " --set time.max_steps=3");
   REQUIRE(r.exit_code == 0);
   const fs::path state = dir / "io-blast" / "states" / state_file_name(3);
   r = run_blast("inspect " + state.string());

@@ -1,8 +1,6 @@
-// Helpers shared by the state-file tests: scratch folders, a small FVM blast scene with several
-// outputs, running it with the state writer, and bitwise comparison of saved states.
+// Helpers shared by the state-file tests: a small FVM blast scene with several outputs, running it
+// with the state writer, and bitwise comparison of saved states (scratch folders: test_files.hpp).
 #pragma once
-
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -12,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_files.hpp"
 #include "io/state_file.hpp"
 #include "io/state_observer.hpp"
 #include "run/fvm_simulation.hpp"
@@ -21,16 +20,6 @@
 namespace blast::test {
 
 namespace fs = std::filesystem;
-
-/// An empty folder under the system's temporary folder, named for the test.
-/// A fresh empty folder, named with the process id (tests side by side never share one).
-inline fs::path fresh_directory(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("blast-io-test-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 /// A 40 x 40 point blast with five outputs and [states] on: a few dozen steps, with first-step,
 /// growth-capped and output-clipped steps, so that a restart must get all of them right.

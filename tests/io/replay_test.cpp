@@ -1,36 +1,16 @@
 // `blast replay` re-renders a run's frames and lineouts from its states alone: with the run's own
 // settings byte for byte the same PNG and CSV files, and with other fields, colour maps, ranges,
 // windows, steps and lineouts as asked.
-#include <sys/wait.h>
-
-#include <array>
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <map>
 
+#include "../blast_process.hpp"
 #include "io_test_util.hpp"
 
 using namespace blast;
 using namespace blast::test;
 
 namespace {
-
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result run_blast(const std::string& arguments) {
-  const std::string command = "'" BLAST_EXECUTABLE "' " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
 
 /// Every file below `dir` (relative name -> bytes).
 std::map<std::string, std::string> files_below(const fs::path& dir) {
@@ -59,7 +39,7 @@ height = 320
 start = [0.0, 0.55]
 end = [1.0, 0.55]
 )";
-  Result r =
+  BlastResult r =
       run_blast("run " + (dir / "io-blast.toml").string() + " --quiet --output " + dir.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
@@ -107,11 +87,11 @@ TEST_CASE("replayed schlieren frames match the run's where waves leave the domai
   // filled from the current interior, as a replay fills them. Liska-Wendroff 3 sends its shocks
   // through the outflow boundaries.
   const fs::path dir = fresh_directory("replay-walls");
-  Result r = run_blast("run '" BLAST_SOURCE_DIR "/scenes/riemann2d-3.toml' --quiet --output " +
-                       dir.string() +
-                       " --set domain.cell_size=0.02 --set states.enabled=true"
-                       " --set render.frames=true --set render.field=schlieren"
-                       " --set render.width=200 --set render.height=200");
+  BlastResult r = run_blast("run '" BLAST_SOURCE_DIR "/scenes/riemann2d-3.toml' --quiet --output " +
+                            dir.string() +
+                            " --set domain.cell_size=0.02 --set states.enabled=true"
+                            " --set render.frames=true --set render.field=schlieren"
+                            " --set render.width=200 --set render.height=200");
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const fs::path run = dir / "riemann2d-3";

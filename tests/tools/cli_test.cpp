@@ -1,56 +1,29 @@
 // The `blast` command as a user meets it: exit codes, messages, and what it leaves on disk.
 #include <catch2/catch.hpp>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "../blast_process.hpp"
 
 namespace fs = std::filesystem;
+using blast::test::BlastResult;
+using blast::test::fresh_directory;
+using blast::test::read;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
 /// Runs `blast ARGS` from the project root and captures what it prints.
-Result blast(const std::string& arguments) {
-  const std::string command = "cd '" BLAST_SOURCE_DIR "' && '" BLAST_EXECUTABLE "' " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("blast-cli-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+BlastResult run_blast(const std::string& arguments) {
+  return blast::test::run_blast(arguments, {BLAST_SOURCE_DIR, {}});
 }
 
 }  // namespace
 
 TEST_CASE("blast run writes the run directory", "[cli]") {
   const fs::path out = fresh_directory("run");
-  const Result r = blast("run scenes/sod-x.toml --quiet --output " + out.string() +
-                         " --set fvm.cfl=0.5");
+  const BlastResult r =
+      run_blast("run scenes/sod-x.toml --quiet --output " + out.string() + " --set fvm.cfl=0.5");
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const fs::path run = out / "sod-x";
@@ -68,7 +41,7 @@ TEST_CASE("blast run writes the run directory", "[cli]") {
 
 TEST_CASE("blast run --plan prints the assembled run and writes nothing", "[cli]") {
   const fs::path out = fresh_directory("plan");
-  const Result r = blast("run scenes/sedov.toml --plan --output " + out.string());
+  const BlastResult r = run_blast("run scenes/sedov.toml --plan --output " + out.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("128 x 128 cells") && Catch::Contains("MiB") &&
@@ -82,7 +55,7 @@ TEST_CASE("a scene error names the file, the line and the key, and nothing runs"
   std::ofstream(scene) << "[scene]\nname = \"bad\"\n[domain]\nx = [0.0, 1.0]\ny = [0.0, 1.0]\n"
                           "cell_sise = 0.1\n[ambient]\ndensity = 1.0\npressure = 1.0\n"
                           "[time]\nend = 0.1\n";
-  const Result r = blast("run " + scene.string() + " --output " + out.string());
+  const BlastResult r = run_blast("run " + scene.string() + " --output " + out.string());
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("bad.toml:6") && Catch::Contains("cell_sise"));
   CHECK_FALSE(fs::exists(out / "bad"));
@@ -90,7 +63,8 @@ TEST_CASE("a scene error names the file, the line and the key, and nothing runs"
 
 TEST_CASE("an impossible value given with --set is refused before the run", "[cli]") {
   const fs::path out = fresh_directory("bad-set");
-  const Result r = blast("run scenes/sod-x.toml --set gas.gamma=1.0 --output " + out.string());
+  const BlastResult r =
+      run_blast("run scenes/sod-x.toml --set gas.gamma=1.0 --output " + out.string());
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains("gamma"));
   CHECK_FALSE(fs::exists(out / "sod-x"));
@@ -99,7 +73,8 @@ TEST_CASE("an impossible value given with --set is refused before the run", "[cl
 TEST_CASE("an unwritable output folder fails before simulating", "[cli]") {
   const fs::path out = fresh_directory("unwritable");
   std::ofstream(out / "a-file") << "not a folder\n";
-  const Result r = blast("run scenes/sod-x.toml --quiet --output " + (out / "a-file").string());
+  const BlastResult r =
+      run_blast("run scenes/sod-x.toml --quiet --output " + (out / "a-file").string());
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Catch::Contains("cannot create the run directory"));
 }
@@ -108,8 +83,8 @@ TEST_CASE("a blow-up stops the run with the cell, step and time, keeping what wa
           "[cli]") {
   const fs::path out = fresh_directory("blow-up");
   // A fixed step 40 times the CFL limit makes the scheme unstable within a few steps.
-  const Result r = blast("run scenes/sod-x.toml --quiet --set time.fixed_dt=0.05 --output " +
-                         out.string());
+  const BlastResult r =
+      run_blast("run scenes/sod-x.toml --quiet --set time.fixed_dt=0.05 --output " + out.string());
   INFO(r.output);
   CHECK(r.exit_code == 3);
   CHECK_THAT(r.output, Catch::Contains("non-physical state after step") &&
@@ -121,7 +96,7 @@ TEST_CASE("a blow-up stops the run with the cell, step and time, keeping what wa
 }
 
 TEST_CASE("scene-help lists every section", "[cli]") {
-  const Result r = blast("scene-help");
+  const BlastResult r = run_blast("scene-help");
   REQUIRE(r.exit_code == 0);
   for (const char* section : {"[scene]", "[domain]", "[gas]", "[ambient]", "[[region]]", "[fvm]",
                               "[time]", "[output]", "[probes]", "[reference]"}) {

@@ -4,55 +4,27 @@
 // scene and re-runs a changed one; a bad compare file is reported at its file, line and key,
 // and an unwritable output folder is refused before anything runs.
 #include <catch2/catch.hpp>
-
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
+#include "../blast_process.hpp"
 #include "render/png_io.hpp"
 
 namespace fs = std::filesystem;
+using blast::test::BlastResult;
+using blast::test::fresh_directory;
+using blast::test::read;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
-Result run_blast(const std::string& arguments) {
-  const std::string command =
-      "cd '" BLAST_SOURCE_DIR "' && OMP_NUM_THREADS=1 '" BLAST_EXECUTABLE "' " + arguments +
-      " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("blast-compare-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// `blast ARGS` from the project root, on one OpenMP thread.
+BlastResult run_blast(const std::string& arguments) {
+  return blast::test::run_blast(arguments, {BLAST_SOURCE_DIR, {{"OMP_NUM_THREADS", "1"}}});
 }
 
 using Row = std::map<std::string, std::string>;
@@ -128,7 +100,7 @@ TEST_CASE("a tiny comparison writes its report, and its numbers are the probes' 
           "[compare]") {
   const fs::path dir = fresh_directory("tiny");
   const fs::path file = write_compare(dir, tiny_compare());
-  const Result r = run_blast("compare " + file.string() + " --output " + dir.string());
+  const BlastResult r = run_blast("compare " + file.string() + " --output " + dir.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("[1/4] fvm") && Catch::Contains("[3/4] hybrid") &&
@@ -219,8 +191,8 @@ TEST_CASE("a tiny comparison writes its report, and its numbers are the probes' 
                      Catch::Contains("](speedup.png)"));
 
   SECTION("--reuse keeps the complete runs and re-runs a changed scene") {
-    const Result again = run_blast("compare " + file.string() + " --output " + dir.string() +
-                                   " --reuse --set fvm:fvm.cfl=0.5");
+    const BlastResult again = run_blast("compare " + file.string() + " --output " + dir.string() +
+                                        " --reuse --set fvm:fvm.cfl=0.5");
     INFO(again.output);
     REQUIRE(again.exit_code == 0);
     CHECK_THAT(again.output, Catch::Contains("sph: ") && Catch::Contains("(reused: a complete run"));
@@ -236,7 +208,7 @@ TEST_CASE("compare file errors name the file, the line and the key, and nothing 
   const fs::path file = write_compare(
       dir, "[compare]\nname = \"bad\"\nmethods = [\"fvm\", \"sphh\"]\nfvm = \"" BLAST_SOURCE_DIR
            "/scenes/sedov.toml\"\ntimes = [0.01]\ntmes = [0.02]\n");
-  const Result r = run_blast("compare " + file.string() + " --output " + dir.string());
+  const BlastResult r = run_blast("compare " + file.string() + " --output " + dir.string());
   INFO(r.output);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.output, Catch::Contains(file.string() + ":3: [compare] methods: unknown method "
@@ -247,8 +219,8 @@ TEST_CASE("compare file errors name the file, the line and the key, and nothing 
 
   // A bad scene override is named by its --set, at the method it was for.
   const fs::path good = write_compare(dir, tiny_compare());
-  const Result s = run_blast("compare " + good.string() + " --output " + dir.string() +
-                             " --set sph:sph.kernel_factr=1.5");
+  const BlastResult s = run_blast("compare " + good.string() + " --output " + dir.string() +
+                                  " --set sph:sph.kernel_factr=1.5");
   INFO(s.output);
   CHECK(s.exit_code == 2);
   CHECK_THAT(s.output, Catch::Contains("[compare] sph scene: --set sph.kernel_factr=1.5"));
@@ -259,7 +231,8 @@ TEST_CASE("an unwritable report folder is refused before anything runs", "[compa
   const fs::path dir = fresh_directory("unwritable");
   std::ofstream(dir / "a-file") << "not a folder\n";
   const fs::path file = write_compare(dir, tiny_compare());
-  const Result r = run_blast("compare " + file.string() + " --output " + (dir / "a-file").string());
+  const BlastResult r =
+      run_blast("compare " + file.string() + " --output " + (dir / "a-file").string());
   INFO(r.output);
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.output, Catch::Contains("cannot create the report folder"));

@@ -2,53 +2,26 @@
 // FVM on Sod, a failing point that does not stop the study, and study-file errors that name the
 // file, the line and the key.
 #include <catch2/catch.hpp>
-
-#include <array>
-#include <map>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
+#include "../blast_process.hpp"
 #include "render/png_io.hpp"
 
 namespace fs = std::filesystem;
+using blast::test::BlastResult;
+using blast::test::fresh_directory;
+using blast::test::read;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr together
-};
-
-Result run_blast(const std::string& arguments) {
-  const std::string command =
-      "cd '" BLAST_SOURCE_DIR "' && '" BLAST_EXECUTABLE "' " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("blast-study-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// `blast ARGS` from the project root.
+BlastResult run_blast(const std::string& arguments) {
+  return blast::test::run_blast(arguments, {BLAST_SOURCE_DIR, {}});
 }
 
 fs::path write_study(const fs::path& dir, const std::string& text) {
@@ -93,7 +66,7 @@ TEST_CASE("a tiny study writes study.csv, study.md and study.png with sane conte
                                               "methods = [\"fvm\"]\n"
                                               "resolutions = [0.02, 0.01]\n"
                                               "tube_rows = 4\n");
-  const Result r = run_blast("study " + study.string() + " --output " + dir.string());
+  const BlastResult r = run_blast("study " + study.string() + " --output " + dir.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("[1/2] fvm dx=0.02") && Catch::Contains("[2/2] fvm dx=0.01"));
@@ -143,7 +116,7 @@ TEST_CASE("the FVM's Sod error falls with the cell size in a tiny study", "[stud
                                               "methods = [\"fvm\"]\n"
                                               "resolutions = [0.02, 0.01, 0.005]\n"
                                               "tube_rows = 4\n");
-  const Result r = run_blast("study " + study.string() + " --output " + dir.string());
+  const BlastResult r = run_blast("study " + study.string() + " --output " + dir.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const auto rows = read_csv(dir / "converge" / "study.csv");
@@ -165,7 +138,7 @@ TEST_CASE("a point that fails is recorded and the study goes on", "[study]") {
                                               "[[axis]]\n"
                                               "key = \"time.max_steps\"\n"
                                               "values = [3, 100000]\n");
-  const Result r = run_blast("study " + study.string() + " --output " + dir.string());
+  const BlastResult r = run_blast("study " + study.string() + " --output " + dir.string());
   INFO(r.output);
   REQUIRE(r.exit_code == 0);
   const auto rows = read_csv(dir / "failing" / "study.csv");
@@ -186,7 +159,7 @@ TEST_CASE("study file errors name the file, the line and the key", "[study]") {
     const fs::path study = write_study(dir, "[study]\nname = \"bad\"\n" + k_sod +
                                                 "methods = [\"fvm\"]\n"
                                                 "resolutons = [0.02]\n");
-    const Result r = run_blast("study " + study.string());
+    const BlastResult r = run_blast("study " + study.string());
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains(study.string() +
                                          ":5: [study] unknown key 'resolutons' (did you mean "
@@ -196,7 +169,7 @@ TEST_CASE("study file errors name the file, the line and the key", "[study]") {
     const fs::path study = write_study(dir, "[study]\nname = \"bad\"\n" + k_sod +
                                                 "methods = [\"fvm\", \"spg\"]\n"
                                                 "resolutions = [0.02]\n");
-    const Result r = run_blast("study " + study.string());
+    const BlastResult r = run_blast("study " + study.string());
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains(study.string() + ":4: [study] methods: unknown method "
                                                           "\"spg\""));
@@ -209,7 +182,7 @@ TEST_CASE("study file errors name the file, the line and the key", "[study]") {
                                                 "[[axis]]\n"
                                                 "key = \"fvm.limiter\"\n"
                                                 "values = [\"mc\", \"superbee\"]\n");
-    const Result r = run_blast("study " + study.string());
+    const BlastResult r = run_blast("study " + study.string());
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains(study.string() + ":9: point fvm dx=0.02 "
                                                           "fvm.limiter=\"superbee\": --set "
@@ -224,7 +197,7 @@ TEST_CASE("study file errors name the file, the line and the key", "[study]") {
                                                 "[[axis]]\n"
                                                 "key = \"fvm.limitr\"\n"
                                                 "values = [\"mc\"]\n");
-    const Result r = run_blast("study " + study.string());
+    const BlastResult r = run_blast("study " + study.string());
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains(study.string() + ":9: point") &&
                              Catch::Contains("unknown key 'limitr' (did you mean 'limiter'?)"));
