@@ -65,9 +65,9 @@ void ProbeWriter::write_row(const RunView& view) {
   } else if (particles) {
     // SPH alone: its active particles, in rings of the initial particle spacing (as the grid's
     // rings are one cell), so that the SPH rows are comparable with the FVM's. The peak is the
-    // densest ring's mean, not the densest particle: a particle of the 1 kt charge carries
-    // 800 times an air particle's mass, and its own kernel gives it 30-40 kg/m^3 wherever the
-    // blast has carried it.
+    // densest ring's mean, not the densest particle: an unsplit particle of the 1 kt charge
+    // ([sph] split_mass_ratio = 0) carries 816 times an air particle's mass, and its own kernel
+    // gives it 30-40 kg/m^3 wherever the blast has carried it.
     const double spacing = view.scene.sph.particle_spacing.value_or(view.scene.domain.cell_size);
     const RadialProfile profile = sph::radial_density_profile(*particles, center_, spacing);
     const PeakDensity p = profile_peak(profile);

@@ -179,8 +179,8 @@ std::string report_markdown(const Compare& compare, const CompareRuns& runs,
   for (bool peak : {false, true}) {
     out << (peak ? "\n## Peak density\n\nThe largest density (kg/m³) of the FVM's cells; of SPH "
                    "and the hybrid the densest ring of the azimuthal mean (one particle spacing; "
-                   "the hybrid's particles where SPH is active, its cells elsewhere), since a "
-                   "single charge particle keeps 30-40 kg/m³; against the largest of the "
+                   "the hybrid's particles where SPH is active, its cells elsewhere), since an "
+                   "unsplit charge particle keeps 30-40 kg/m³; against the largest of the "
                    "reference profile; error relative to the reference.\n\n| time µs | reference | Sedov-Taylor |"
                  : "\n## Shock radius\n\nRadius (m) of the peak of the azimuthal-mean density "
                    "(probes.csv: rings of one cell, SPH of one particle spacing) against the "
