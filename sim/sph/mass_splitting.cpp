@@ -3,17 +3,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "fvm/initial_conditions.hpp"
+#include "scene/param_spec.hpp"
 
 namespace blast::sph {
+namespace {
+
+/// More sub-particles per axis than this (65,536 per square) is refused, not allocated: a
+/// density ratio of 2.6e5 x split_mass_ratio, far past any scene that makes sense.
+constexpr int k_max_factor = 256;
+
+}  // namespace
 
 int MassSplitting::factor(double mass) const {
   if (!(max_ratio > 0.0) || !(reference_mass > 0.0) || !(mass > max_ratio * reference_mass)) {
     return 1;
   }
   // The relative margin keeps a square of exactly max_ratio n^2 m_ref at n per axis.
-  return static_cast<int>(std::ceil(std::sqrt(mass / (max_ratio * reference_mass)) - 1e-12));
+  const double n = std::ceil(std::sqrt(mass / (max_ratio * reference_mass)) - 1e-12);
+  if (!(n <= k_max_factor)) {
+    throw std::invalid_argument(
+        "[sph] split_mass_ratio = " + format_real(max_ratio) + ": a lattice square of " +
+        format_real(mass / reference_mass) + " times the lightest gas's mass would be split " +
+        "into more than " + std::to_string(k_max_factor) + " x " + std::to_string(k_max_factor) +
+        " particles; raise split_mass_ratio or set it to 0");
+  }
+  return static_cast<int>(n);
 }
 
 MassSplitting mass_splitting(const Scene& scene, double spacing) {

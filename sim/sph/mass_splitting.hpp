@@ -30,7 +30,8 @@ struct MassSplitting {
   double reference_mass = 0.0;  ///< m_ref: the lightest initial state's lattice mass
   double max_ratio = 0.0;       ///< split squares heavier than max_ratio m_ref; 0 = never
 
-  /// The sub-particles per axis for a square of mass `mass`: 1 (no split) or more.
+  /// The sub-particles per axis for a square of mass `mass`: 1 (no split) or more; throws
+  /// std::invalid_argument beyond 256 (a scene error, reported before the run starts).
   [[nodiscard]] int factor(double mass) const;
 };
 

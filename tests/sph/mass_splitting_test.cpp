@@ -76,6 +76,10 @@ TEST_CASE("split factor: n = ceil(sqrt(m / (ratio m_ref))) above the ratio, 1 be
   CHECK(split.factor(32.001) == 3);
   CHECK(split.factor(2.0 * 816.3) == 15);                // the 1 kt charge: ceil(sqrt(204.1)) = 15
   CHECK(sph::MassSplitting{2.0, 0.0}.factor(1e9) == 1);  // 0: never split
+  // 256 per axis at most: beyond, a clear error instead of billions of particles.
+  CHECK(sph::MassSplitting{1.0, 1.0}.factor(256.0 * 256.0) == 256);
+  CHECK_THROWS_WITH(sph::MassSplitting({1.0, 1.0}).factor(1e9),
+                    Catch::Contains("split_mass_ratio") && Catch::Contains("256 x 256"));
   // After the split no particle is heavier than the ratio allows.
   for (double mass : {9.0, 50.0, 333.0, 1632.6, 1e5}) {
     const int n = split.factor(mass);
