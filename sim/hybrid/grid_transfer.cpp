@@ -43,8 +43,7 @@ int interior_index(int index, int count, bool periodic) {
 
 }  // namespace
 
-Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p,
-                          DepositWrap wrap) {
+Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p, GridSides sides) {
   const std::size_t cells = static_cast<std::size_t>(g.nx) * g.ny;
   Deposit d;
   for (auto* v : {&d.weight, &d.density, &d.velocity_x, &d.velocity_y, &d.pressure, &d.mass,
@@ -62,14 +61,14 @@ Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p,
       const double w = s.weight[static_cast<std::size_t>(corner)];
       if (w == 0.0) continue;
       const int raw_i = s.i + (corner & 1), raw_j = s.j + (corner >> 1);
-      const int i = interior_index(raw_i, g.nx, wrap.periodic_x);
-      const int j = interior_index(raw_j, g.ny, wrap.periodic_y);
+      const int i = interior_index(raw_i, g.nx, sides.periodic_x);
+      const int j = interior_index(raw_j, g.ny, sides.periodic_y);
       // The share that falls across a reflecting wall is the mirror particle's: its normal
       // velocity is the opposite one.
-      const bool mirrored_x = (raw_i < 0 && wrap.reflect_x_low) ||
-                              (raw_i >= g.nx && wrap.reflect_x_high);
-      const bool mirrored_y = (raw_j < 0 && wrap.reflect_y_low) ||
-                              (raw_j >= g.ny && wrap.reflect_y_high);
+      const bool mirrored_x =
+          (raw_i < 0 && sides.reflect_x_low) || (raw_i >= g.nx && sides.reflect_x_high);
+      const bool mirrored_y =
+          (raw_j < 0 && sides.reflect_y_low) || (raw_j >= g.ny && sides.reflect_y_high);
       const double vx = mirrored_x ? -p.velocity_x[n] : p.velocity_x[n];
       const double vy = mirrored_y ? -p.velocity_y[n] : p.velocity_y[n];
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;

@@ -20,6 +20,7 @@
 
 #include "eos/ideal_gas.hpp"
 #include "fvm/grid.hpp"
+#include "hybrid/grid_sides.hpp"
 
 namespace blast::hybrid {
 
@@ -54,19 +55,11 @@ struct DepositingParticles {
   const double* internal_energy = nullptr;  ///< specific e
 };
 
-/// What the sides do with weights that fall outside the interior: periodic axes wrap them
-/// around; other sides fold them onto the edge cell, and reflecting ones with the normal
-/// velocity reversed (the mirror particle's share).
-struct DepositWrap {
-  bool periodic_x = false, periodic_y = false;
-  bool reflect_x_low = false, reflect_x_high = false, reflect_y_low = false,
-       reflect_y_high = false;
-};
-
 /// Sums over the particles, per interior cell, of the tent weights and weighted quantities.
 /// Weights that fall on ghost cells (particles within half a cell of the domain edge) go to the
 /// interior cell they stand for across a periodic side, and are folded back onto the edge cell
-/// otherwise, so nothing is lost (and a uniform lattice gives every cell the same weight).
+/// otherwise, so nothing is lost (and a uniform lattice gives every cell the same weight);
+/// reflecting sides fold them with the normal velocity reversed (the mirror particle's share).
 struct Deposit {
   std::vector<double> weight;  ///< sum_i w_ia, [ny][nx]
   // primitive_average: sum_i w_ia f_i
@@ -76,7 +69,6 @@ struct Deposit {
 };
 
 [[nodiscard]] Deposit deposit_particles(const GridGeometry& geometry,
-                                        const DepositingParticles& particles,
-                                        DepositWrap wrap = {});
+                                        const DepositingParticles& particles, GridSides sides = {});
 
 }  // namespace blast::hybrid

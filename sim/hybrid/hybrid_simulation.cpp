@@ -108,12 +108,12 @@ HybridSimulation::HybridSimulation(const Scene& scene)
       params_(scene.hybrid),
       criteria_(flag_criteria(scene)),
       spacing_(scene.domain.cell_size / scene.hybrid.beta),
-      deposit_wrap_{scene.domain.boundary[0] == BoundaryKind::periodic,
-                    scene.domain.boundary[2] == BoundaryKind::periodic,
-                    scene.domain.boundary[0] == BoundaryKind::reflect,
-                    scene.domain.boundary[1] == BoundaryKind::reflect,
-                    scene.domain.boundary[2] == BoundaryKind::reflect,
-                    scene.domain.boundary[3] == BoundaryKind::reflect} {
+      sides_{scene.domain.boundary[0] == BoundaryKind::periodic,
+             scene.domain.boundary[2] == BoundaryKind::periodic,
+             scene.domain.boundary[0] == BoundaryKind::reflect,
+             scene.domain.boundary[1] == BoundaryKind::reflect,
+             scene.domain.boundary[2] == BoundaryKind::reflect,
+             scene.domain.boundary[3] == BoundaryKind::reflect} {
   set_initial_conditions(scene, fvm_.geometry(), fvm_.conserved());
   fvm_.update_primitives();
   // The SPH region of the initial state, filled with particles that carry the scene's own
@@ -182,7 +182,8 @@ const sph::ParticleArrays* HybridSimulation::particle_arrays() const {
 std::vector<std::int8_t> HybridSimulation::current_regions() const {
   const GridGeometry& g = fvm_.geometry();
   return hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
-                                  params_.active_width, params_.boundary_width, params_.gap_fill);
+                                  params_.active_width, params_.boundary_width, params_.gap_fill,
+                                  sides_);
 }
 
 double HybridSimulation::stable_time_step() {
@@ -300,12 +301,21 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
       hybrid::deposit_particles(g,
                                 {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
                                  pr.data(), m.data(), e.data()},
-                                deposit_wrap_);
+                                sides_);
 
   ConservedFields& u = fvm_.conserved();
-  // A cell takes the particles' values where their tent weights cover it (a full lattice gives
-  // beta^2); cells the particles have left keep the FVM's values.
-  const double covered = 0.25 * params_.beta * params_.beta;
+  // A cell takes the particles' values where their tent weights reach it (the weights of one
+  // particle sum to 1; a full lattice gives beta^2 per cell); cells the particles have left keep
+  // the FVM's values. Eq. 24's average needs a few particles (a quarter lattice). The
+  // conservative deposit is the particles' content wherever it lands, so two particles' worth
+  // of weight is enough: with the quarter lattice asked of it too, the blast centre's few hot
+  // particles put part of their energy in skipped cells, the budget saw it as missing (0.3 % of
+  // the region's energy per step in the hybrid Sedov test, 3 % at times) and the correction
+  // pulled the shock back towards the coarse grid's. Hybrid Sedov radius (tests/hybrid), by the
+  // weight asked: 4 (a quarter lattice) -3.2 %, 3 -3.0 %, 2 -2.6 %, 1 -1.9 %; but at 1 the
+  // near-vacuum cells of Toro's test 2 and LeBlanc's tube take single particles' states (Toro 2
+  // L1 0.078 -> 0.139; LeBlanc non-physical at step 19), at 2 neither changes.
+  const double covered = conservative ? 2.0 : 0.25 * params_.beta * params_.beta;
   std::vector<std::size_t> cells;  // grid index of each updated cell
   std::vector<Conserved> fvm_state, sph_state;
   for (int j = 0; j < g.ny; ++j) {

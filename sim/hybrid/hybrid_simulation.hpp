@@ -84,7 +84,7 @@ class HybridSimulation final : public Simulation {
   HybridParams params_;
   hybrid::FlagCriteria criteria_;
   double spacing_;
-  hybrid::DepositWrap deposit_wrap_;
+  hybrid::GridSides sides_;               ///< for the deposit and the regions' neighbourhoods
   std::vector<std::int8_t> region_;       ///< CellRegion per interior cell, [ny][nx]
   std::unique_ptr<sph::GsphSolver> sph_;  ///< absent until the first particle exists
   std::int64_t next_id_ = 0;

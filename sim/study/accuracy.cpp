@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "hybrid/hybrid_probes.hpp"
 #include "reference/radial_solver.hpp"
 #include "reference/riemann_reference.hpp"
 #include "reference/sedov_taylor.hpp"
@@ -96,14 +97,22 @@ RadialAnswer radial_solver_answer(const Scene& scene, double time, int cells) {
 }
 
 double tube_density_l1(const Scene& scene, const Simulation& simulation, double time) {
+  const RiemannReference exact(scene);
+  const auto exact_density = [&](double x, double y) { return exact.at(x, y, time).density; };
   if (auto grid = simulation.grid()) {
+    // The hybrid is measured on its own samples, as tests/hybrid/hybrid_sod_test.cpp does: the
+    // particles in the SPH-active cells, the coarse cells elsewhere (its coarse cells alone
+    // hold the particles' state only averaged over a cell).
+    if (scene.method == Method::hybrid && grid->region != nullptr) {
+      return hybrid::density_l1_error(*grid, simulation.particles().value_or(ParticleView{}),
+                                      scene.hybrid.beta, exact_density, scene.domain.x_min,
+                                      scene.domain.x_max);
+    }
     return density_l1_error(scene, *grid->geometry, *grid->conserved, time);
   }
-  const RiemannReference exact(scene);
   // The domain's x range: the whole tube along x, the whole strip along y.
-  return sph::density_l1_error(
-      *simulation.particles(), [&](double x, double y) { return exact.at(x, y, time).density; },
-      scene.domain.x_min, scene.domain.x_max);
+  return sph::density_l1_error(*simulation.particles(), exact_density, scene.domain.x_min,
+                               scene.domain.x_max);
 }
 
 PointErrors blast_errors(const Scene& scene, const Simulation& simulation,

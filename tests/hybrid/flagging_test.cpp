@@ -24,6 +24,56 @@ std::vector<std::uint8_t> dilate_brute(const std::vector<std::uint8_t>& f, int n
   return out;
 }
 
+/// Where cell index k along an axis of `count` cells stands for across the sides: periodic wraps,
+/// a mirror reflects (-1 -> 0), an outflow side has nothing there (-1).
+int side_index(int k, int count, bool periodic, bool mirror_low, bool mirror_high) {
+  if (k >= 0 && k < count) return k;
+  if (periodic) return (k % count + count) % count;
+  if (k < 0) return mirror_low ? -1 - k : -1;
+  return mirror_high ? 2 * count - 1 - k : -1;
+}
+
+/// Brute force of the closing's erosion: a cell stays if every cell of its square, seen across
+/// the sides, is in the set (nothing beyond an outflow side is).
+std::vector<std::uint8_t> erode_brute(const std::vector<std::uint8_t>& set, int nx, int ny, int w,
+                                      const GridSides& s) {
+  std::vector<std::uint8_t> out(set.size(), 0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      bool all = true;
+      for (int b = j - w; b <= j + w && all; ++b) {
+        for (int a = i - w; a <= i + w && all; ++a) {
+          const int ia = side_index(a, nx, s.periodic_x, s.reflect_x_low, s.reflect_x_high);
+          const int jb = side_index(b, ny, s.periodic_y, s.reflect_y_low, s.reflect_y_high);
+          all = ia >= 0 && jb >= 0 && set[static_cast<std::size_t>(jb) * nx + ia];
+        }
+      }
+      out[static_cast<std::size_t>(j) * nx + i] = all ? 1 : 0;
+    }
+  }
+  return out;
+}
+
+/// Brute force of the dilation with periodic axes (mirrors add nothing, see dilate()).
+std::vector<std::uint8_t> dilate_brute_sides(const std::vector<std::uint8_t>& f, int nx, int ny,
+                                             int w, const GridSides& s) {
+  std::vector<std::uint8_t> out(f.size(), 0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      for (int b = j - w; b <= j + w; ++b) {
+        for (int a = i - w; a <= i + w; ++a) {
+          const int ia = side_index(a, nx, s.periodic_x, s.reflect_x_low, s.reflect_x_high);
+          const int jb = side_index(b, ny, s.periodic_y, s.reflect_y_low, s.reflect_y_high);
+          if (ia >= 0 && jb >= 0 && f[static_cast<std::size_t>(jb) * nx + ia]) {
+            out[static_cast<std::size_t>(j) * nx + i] = 1;
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
 PrimitiveFields step_field(const GridGeometry& g, double scale) {
   PrimitiveFields q;
   q.resize(g.size());
@@ -52,6 +102,81 @@ TEST_CASE("dilation equals the brute-force square neighbourhood", "[hybrid]") {
   std::vector<std::uint8_t> one(100, 0);
   one[55] = 1;
   CHECK(dilate(one, 10, 10, 30) == std::vector<std::uint8_t>(100, 1));
+}
+
+TEST_CASE("dilation and erosion equal brute force across periodic, mirror and outflow sides",
+          "[hybrid]") {
+  std::mt19937 rng(11);
+  std::bernoulli_distribution set_cell(0.85), flag_cell(0.03);
+  for (int sides_code = 0; sides_code < 16; ++sides_code) {
+    GridSides s;
+    s.periodic_x = sides_code & 1;
+    s.periodic_y = sides_code & 2;
+    s.reflect_x_low = !s.periodic_x && (sides_code & 4);
+    s.reflect_y_high = !s.periodic_y && (sides_code & 8);
+    for (int w : {1, 2, 4, 7}) {
+      for (const auto [nx, ny] : {std::pair{31, 17}, std::pair{40, 4}}) {
+        std::vector<std::uint8_t> set(static_cast<std::size_t>(nx) * ny), flags(set.size());
+        for (auto& v : set) v = set_cell(rng) ? 1 : 0;
+        for (auto& v : flags) v = flag_cell(rng) ? 1 : 0;
+        INFO("sides " << sides_code << ", width " << w << ", " << nx << " x " << ny);
+        REQUIRE(erode(set, nx, ny, w, s) == erode_brute(set, nx, ny, w, s));
+        REQUIRE(dilate(flags, nx, ny, w, s) == dilate_brute_sides(flags, nx, ny, w, s));
+      }
+    }
+  }
+}
+
+// The gap between two active patches of a shock tube four cells high and periodic across (as
+// Sod's rarefaction tail and contact): the closing fills it. When the erosion took every side
+// as outflow, each cell of the strip was near a side and no gap was ever closed; hybrid Sod's
+// L1 was 7.7e-3, with the frozen rings between the patches, and is 3.5e-3 now.
+TEST_CASE("gap fill closes gaps along a thin periodic strip, not towards an outflow end",
+          "[hybrid]") {
+  const int nx = 60, ny = 4;
+  std::vector<std::uint8_t> flags(static_cast<std::size_t>(nx) * ny, 0);
+  for (int j = 0; j < ny; ++j) {
+    flags[static_cast<std::size_t>(j) * nx + 20] = 1;
+    flags[static_cast<std::size_t>(j) * nx + 30] = 1;  // 10 - 1 cells apart, 5 after dilation
+    flags[static_cast<std::size_t>(j) * nx + 55] = 1;  // 4 cells from the outflow end at 59
+  }
+  GridSides strip;
+  strip.periodic_y = true;
+  const auto closed = coupling_regions(flags, nx, ny, 2, 2, 4, strip);
+  const auto walls = coupling_regions(flags, nx, ny, 2, 2, 4, GridSides{});
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 23; i <= 27; ++i) {
+      CHECK(closed[static_cast<std::size_t>(j) * nx + i] ==
+            static_cast<std::int8_t>(CellRegion::sph_active));
+      // With the strip's sides taken as outflow the gap stays (boundary rings and, in the
+      // middle, an FVM cell): what this used to do.
+      CHECK(walls[static_cast<std::size_t>(j) * nx + i] !=
+            static_cast<std::int8_t>(CellRegion::sph_active));
+    }
+    // Active 53..57 from the flag; the last cell, 2 from the active set, is boundary, not filled.
+    CHECK(closed[static_cast<std::size_t>(j) * nx + 59] ==
+          static_cast<std::int8_t>(CellRegion::sph_boundary));
+  }
+}
+
+// A quadrant run's blast: the ring of flags around the centre at the corner the two mirror
+// walls bound. Across the mirrors the ring is whole and the closing fills its inside, as it
+// would in the full domain; with the walls taken as outflow the inside stayed a hole.
+TEST_CASE("gap fill closes a hole that mirror walls bound", "[hybrid]") {
+  const int nx = 20, ny = 20;
+  std::vector<std::uint8_t> flags(static_cast<std::size_t>(nx) * ny, 0);
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const double r = std::hypot(i + 0.5, j + 0.5);
+      if (r > 7.0 && r < 8.0) flags[static_cast<std::size_t>(j) * nx + i] = 1;
+    }
+  }
+  GridSides quadrant;
+  quadrant.reflect_x_low = quadrant.reflect_y_low = true;
+  const auto mirrored = coupling_regions(flags, nx, ny, 1, 1, 4, quadrant);
+  const auto open = coupling_regions(flags, nx, ny, 1, 1, 4, GridSides{});
+  CHECK(mirrored[0] == static_cast<std::int8_t>(CellRegion::sph_active));
+  CHECK(open[0] == static_cast<std::int8_t>(CellRegion::fvm_only));
 }
 
 TEST_CASE("regions: active ring around the flags, boundary ring around that", "[hybrid]") {

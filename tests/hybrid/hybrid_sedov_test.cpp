@@ -26,9 +26,10 @@ double relative_change(double now, double start) {
 
 }  // namespace
 
-// Issue 4's requirement, not met yet: measured 3.27 % inside (SPH alone at the same spacing:
-// 2.5 %). Marked [!mayfail] so that the gap is reported on every run; remove the tag when met.
-TEST_CASE("hybrid Sedov: shock radius within 3% of Sedov-Taylor", "[hybrid][sedov][!mayfail]") {
+// Issue 4's requirement. Measured 2.6 % inside (SPH alone at the same spacing: 2.5 %); it was
+// 3.3 % while the conservative deposit skipped the cells the blast centre's few particles
+// cover (see HybridSimulation::deposit).
+TEST_CASE("hybrid Sedov: shock radius within 3% of Sedov-Taylor", "[hybrid][sedov]") {
   const Scene s = testing::hybrid_sedov_quarter();
   HybridSimulation simulation(s);
   const RunSummary summary = testing::run_to_end(s, simulation);
@@ -160,3 +161,4 @@ TEST_CASE("hybrid invariants after every step, and the particle count follows th
   CHECK(count_ratio < 1.25 * radius_ratio);
   CHECK(count_ratio > 0.75 * radius_ratio);
 }
+

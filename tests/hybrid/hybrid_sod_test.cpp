@@ -96,15 +96,13 @@ double coarse_fvm_sod_l1() {
 
 }  // namespace
 
-// Issue 4's accuracy requirement, not met yet: measured 7.7e-3 (primitive-average deposit 6.0e-3)
-// against SPH's 3.2e-3 and the coarse FVM's 5.7e-3 (the hybrid is worse than either). Since the
-// flags' reference is the low-pressure side, the contact is in the SPH region and sharp; most of
-// the error is now a density dip of about 10 % on the plateau between the rarefaction's tail
-// and the contact, where gas flows from the FVM into the SPH region (it was 7.0e-3 with the
-// smeared FVM contact). Marked [!mayfail] so that the suite
-// reports the gap on every run without failing; remove the tag when the coupling meets it.
+// Issue 4's accuracy requirement. Measured: hybrid 3.47e-3 (primitive-average deposit 3.58e-3),
+// SPH alone 3.22e-3 (1.08x), coarse FVM alone 5.69e-3; 2,944 particles at most. Before the
+// regions' gap fill worked in a strip periodic across (coupling_regions.hpp) the SPH region
+// broke into patches with frozen rings between the rarefaction's tail and the contact, and the
+// hybrid was 7.7e-3, worse than either method alone.
 TEST_CASE("hybrid Sod: L1 within 15% of SPH alone at the same spacing, better than coarse FVM",
-          "[hybrid][sod][!mayfail]") {
+          "[hybrid][sod]") {
   const HybridSod hybrid = run_hybrid_sod(HybridDeposit::conservative);
   const HybridSod paper = run_hybrid_sod(HybridDeposit::primitive_average);
   const double sph = sph_sod_l1();

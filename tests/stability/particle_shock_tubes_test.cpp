@@ -116,21 +116,25 @@ TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
 //           Test 5 streams in through its left end at 19.6 and frozen particles supply no
 //           inflow: the left half empties (L1 5.7, 0.5 % of the mass leaves), so SPH is checked
 //           for stability only there.
-//   hybrid  L1 of the coarse cells 1.26e-2, 7.80e-2, 0.107, 0.102, 1.36; the balance through
-//           the ends, largest of mass, momentum and energy, 5.4e-4, 8.1e-3, 2.5e-8, 3.1e-5,
-//           9.5e-2: not round-off as in a closed box, because the SPH region and its
+//   hybrid  L1 of the coarse cells 9.89e-3, 7.82e-2, 8.54e-2, 0.103, 1.42; the balance through
+//           the ends, largest of mass, momentum and energy, 4.8e-4, 1.15e-2, 1.7e-8, 2.8e-5,
+//           0.133: not round-off as in a closed box, because the SPH region and its
 //           disturbances of the quiet gas reach the end cells and change the FVM's fluxes
-//           there. Accuracy against the FVM alone is the [!mayfail] test below.
+//           there. (Before the regions' gap fill worked across the periodic sides the SPH
+//           region came in patches: L1 1.26e-2, 7.80e-2, 0.107, 0.102, 1.36, balance 5.4e-4,
+//           8.1e-3, 2.5e-8, 3.1e-5, 9.5e-2; tests 2 and 5 now lose more through their ends,
+//           where the one SPH region now reaches.) Accuracy against the FVM alone is the
+//           [!mayfail] test below.
 struct Expected {
   double sph_l1;        ///< 0: stability only
   double hybrid_l1;     ///< regression guard
   double hybrid_balance;
 };
-constexpr Expected k_expected[] = {{6.7e-3, 1.63e-2, 7.0e-4},
-                                   {2.3e-2, 0.101, 1.06e-2},
-                                   {0.11, 0.140, 3.3e-8},
-                                   {0.128, 0.133, 4.1e-5},
-                                   {0.0, 1.77, 0.124}};
+constexpr Expected k_expected[] = {{6.7e-3, 1.29e-2, 6.3e-4},
+                                   {2.3e-2, 0.102, 1.5e-2},
+                                   {0.11, 0.111, 2.3e-8},
+                                   {0.128, 0.134, 3.7e-5},
+                                   {0.0, 1.85, 0.173}};
 
 TEST_CASE("SPH on Toro's five Riemann problems, in x and y", "[stability][sph]") {
   for (int k = 0; k < 5; ++k) {
@@ -168,9 +172,11 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 
 // Issue 4's requirement on the hybrid (tests/hybrid/hybrid_sod_test.cpp): more accurate than the
 // FVM alone on the hybrid's coarse grid. Measured, L1 density hybrid vs coarse FVM (50 cells;
-// 60 for test 3): 1.26e-2 vs 7.8e-3, 7.80e-2 vs 1.42e-2, 0.107 vs 0.165, 0.102 vs 0.190,
-// 1.36 vs 0.97: tests 1, 2 and 5 fail (the hybrid is worse than its own coarse grid alone),
-// hence [!mayfail] until the coupling meets it.
+// 60 for test 3): 9.89e-3 vs 7.77e-3, 7.82e-2 vs 1.42e-2, 8.54e-2 vs 0.165, 0.103 vs 0.190,
+// 1.42 vs 0.972 (before the gap fill worked across the periodic sides: 1.26e-2, 7.80e-2, 0.107,
+// 0.102, 1.36): tests 1, 2 and 5 fail (the hybrid is worse than its own coarse grid alone;
+// in test 2 SPH's near-vacuum, in 5 its wall heating at the stationary contact), hence
+// [!mayfail] until the coupling meets it.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
@@ -200,11 +206,15 @@ TEST_CASE("SPH on LeBlanc's shock tube", "[stability][sph]") {
   CHECK(r.balance.energy < 1e-4);
 }
 
-// Fails: the hybrid (900 particles along, coarse cells of 0.04) stops with a non-physical state
-// after step 77, at t = 2.03 of 6: cell (100, 0) at x = 4.02, density 0.0223, pressure
-// -3.13e-6, 4 bad cells in all (the run loop's health check). [!mayfail] until the coupling
-// survives LeBlanc's 1e9 pressure ratio; SPH and the FVM alone both do.
-TEST_CASE("the hybrid on LeBlanc's shock tube", "[stability][hybrid][!mayfail]") {
+// The hybrid: 900 particles along, coarse cells of 0.04. Measured: 211 steps to t = 6, L1
+// 2.51e-2 (SPH alone 1.05e-2), mass, momentum and energy through the ends to 1e-14 (the
+// conservative coupling). It used to stop non-physical after step 77 (t = 2.03: a cell at
+// x = 4.02 with pressure -3.1e-6), when the SPH region broke into patches along the tube with
+// frozen rings between them (the gap fill did not work across the periodic sides).
+TEST_CASE("the hybrid on LeBlanc's shock tube", "[stability][hybrid]") {
   const TubeResult r = run_tube(k_leblanc, Method::hybrid, true);
-  CHECK(r.balance.mass < 1e-6);
+  CHECK(r.l1 < 3.5e-2);
+  CHECK(r.balance.mass < 1e-12);
+  CHECK(r.balance.momentum < 1e-12);
+  CHECK(r.balance.energy < 1e-12);
 }
