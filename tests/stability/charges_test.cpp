@@ -1,13 +1,13 @@
 // The paper's charges (Myers et al. 2024, Table 1; scenes/blast-1kt-*.toml, blast-10kt-*.toml):
 // 1 kt (pressure ratio 2e8 to the ambient) and 10 kt (1.2e9), FVM, SPH and hybrid at the
-// shipped (full) resolution, for the first 200 steps of the Eq. 25 schedule
-// (dt_n = dt_initial n^2 until 18 us, then CFL); the hybrid's steps are its coarse FVM steps,
-// each sub-cycled by many SPH steps, so that 200 of them reach 655 us for 1 kt and 191 us for
-// 10 kt (over 10 min each of the suite's time): it runs 200 steps or to 100 us (1 kt) / 50 us
-// (10 kt), whichever comes first, about where the stand-alone SPH's 200 steps end (134 us and
-// 46 us). Each must stay physical in every cell and
-// particle and keep its energy: the ambient gas at the open edges is at rest, so nothing flows
-// out, and what the growing domains (FVM, SPH) add is ambient gas.
+// shipped (full) resolution, through the Eq. 25 schedule (dt_n = dt_initial n^2 until 18 us,
+// about 95 steps for 1 kt and 120 for 10 kt, then CFL): the FVM for 200 steps; SPH and the
+// hybrid for 200 steps or to 30 us, whichever comes first, so that all of the schedule and
+// some CFL steps after it are run. (200 steps took SPH to 134 us and 46 us, 4 minutes of the
+// suite; the hybrid's steps are coarse FVM steps, each sub-cycled by many SPH steps, and 200 of
+// them reach 655 us for 1 kt and 191 us for 10 kt, over 10 minutes each.) Each must stay
+// physical in every cell and particle and keep its energy: the ambient gas at the open edges is
+// at rest, so nothing flows out, and what the growing domains (FVM, SPH) add is ambient gas.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
@@ -92,22 +92,23 @@ TEST_CASE("the 1 kt and 10 kt charges, FVM: 200 steps of the Eq. 25 schedule", "
   check_charge("blast-10kt-fvm.toml");
 }
 
-TEST_CASE("the 1 kt and 10 kt charges, SPH: 200 steps of the Eq. 25 schedule", "[stability][sph]") {
-  check_charge("blast-1kt-sph.toml");
-  check_charge("blast-10kt-sph.toml");
+TEST_CASE("the 1 kt charge with SPH through the Eq. 25 schedule to 30 us", "[stability][sph]") {
+  check_charge("blast-1kt-sph.toml", 30e-6);
 }
 
-// Measured: FVM 1 kt to 9.3e-5 s, 10 kt to 3.6e-5 s, energy to 4.9e-15 and 1.1e-14 once the
-// grown ambient gas is counted; SPH 1 kt to 1.3e-4 s, 10 kt to 4.6e-5 s, 1.5e-12 and 6.6e-14;
-// hybrid (200 steps) 1 kt to 6.5e-4 s, 10 kt to 1.9e-4 s, 8.9e-16 and 1.6e-15. Before the
-// charge's particles were split ([sph] split_mass_ratio), the 10 kt hybrid stopped non-physical
-// after step 86 (t = 6.74 us: cell (60, 57), pressure -7.8e8 Pa, velocity 7.6e5 m/s).
-TEST_CASE("the 1 kt charge, hybrid: 200 steps of the Eq. 25 schedule or 100 us",
-          "[stability][hybrid]") {
-  check_charge("blast-1kt-hybrid.toml", 100e-6);
+TEST_CASE("the 10 kt charge with SPH through the Eq. 25 schedule to 30 us", "[stability][sph]") {
+  check_charge("blast-10kt-sph.toml", 30e-6);
 }
 
-TEST_CASE("the 10 kt charge, hybrid: 200 steps of the Eq. 25 schedule or 50 us",
+// Before the charge's particles were split ([sph] split_mass_ratio), the 10 kt hybrid stopped
+// non-physical after step 86 (t = 6.74 us: cell (60, 57), pressure -7.8e8 Pa, velocity
+// 7.6e5 m/s).
+TEST_CASE("the 1 kt charge with the hybrid through the Eq. 25 schedule to 30 us",
           "[stability][hybrid]") {
-  check_charge("blast-10kt-hybrid.toml", 50e-6);
+  check_charge("blast-1kt-hybrid.toml", 30e-6);
+}
+
+TEST_CASE("the 10 kt charge with the hybrid through the Eq. 25 schedule to 30 us",
+          "[stability][hybrid]") {
+  check_charge("blast-10kt-hybrid.toml", 30e-6);
 }

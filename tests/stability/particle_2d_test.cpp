@@ -134,9 +134,10 @@ TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stabilit
     s.name = "implosion";
     s.method = method;
     s.domain.x_max = s.domain.y_max = 0.3;
-    // SPH: 50 x 50 particles; hybrid: 25 x 25 coarse cells, particles of 0.3 / 100.
+    // SPH: 50 x 50 particles; hybrid: 25 x 25 coarse cells, particles of 0.3 / 50 as SPH's
+    // (beta 2; at beta 4 the hybrid part took 4 minutes of the suite).
     s.domain.cell_size = method == Method::sph ? 0.3 / 50 : 0.3 / 25;
-    s.hybrid.beta = 4;
+    s.hybrid.beta = 2;
     s.domain.boundary = {BoundaryKind::reflect, BoundaryKind::reflect, BoundaryKind::reflect,
                          BoundaryKind::reflect};
     s.ambient = {1.0, 0.0, 0.0, 1.0};
@@ -159,7 +160,7 @@ TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stabilit
     std::cout << method_name(s) << " implosion: " << summary.steps << " steps, energy change "
               << energy_change << ", mass change " << mass_change;
     // Measured with two threads: SPH 450 steps, density 2.5e-15 and position 1.4e-13 spacings
-    // off the mirror; hybrid 119 steps, cells 2.4e-13 off; totals to 5e-14.
+    // off the mirror; hybrid (beta 2) 115 steps, cells 3.1e-14 off; totals to 5.3e-14.
     if (method == Method::sph) {
       const auto [density, distance] =
           particle_diagonal_asymmetry(*simulation->particles(), s.domain.cell_size);
