@@ -1,6 +1,6 @@
 # The `blast` command: a thin front over the libraries, one subcommand per file.
 add_executable(blast blast.cpp run_command.cpp inspect_command.cpp resume.cpp replay_command.cpp
-               animate_command.cpp render_observer_factory.cpp simulation_factory.cpp study_command.cpp
+               animate_command.cpp render_observer_factory.cpp study_command.cpp
                study/resource_meter.cpp study/study_runner.cpp study/study_report.cpp
                study/study_plot.cpp scene_run.cpp compare_command.cpp compare/csv_table.cpp
                compare/compare_runner.cpp compare/compare_data.cpp compare/compare_report.cpp

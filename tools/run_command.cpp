@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "simulation_factory.hpp"
+#include "methods/simulation_factory.hpp"
 #include "io/run_directory.hpp"
 #include "resume.hpp"
 #include "run/fvm_simulation.hpp"

@@ -162,3 +162,4 @@ TEST_CASE("hybrid invariants after every step, and the particle count follows th
   CHECK(count_ratio > 0.75 * radius_ratio);
 }
 
+

@@ -14,29 +14,15 @@
 #include <memory>
 #include <string>
 
-#include "hybrid/hybrid_simulation.hpp"
-#include "run/fvm_simulation.hpp"
+#include "methods/simulation_factory.hpp"
 #include "run/run_loop.hpp"
 #include "scene/scene_parser.hpp"
-#include "sph/sph_simulation.hpp"
 #include "stability_checks.hpp"
 
 using namespace blast;
 using namespace blast::stability;
 
 namespace {
-
-std::unique_ptr<Simulation> make(const Scene& scene) {
-  switch (scene.method) {
-    case Method::fvm:
-      return std::make_unique<FvmSimulation>(scene);
-    case Method::sph:
-      return std::make_unique<SphSimulation>(scene);
-    case Method::hybrid:
-      return std::make_unique<HybridSimulation>(scene);
-  }
-  throw std::logic_error("unknown method");
-}
 
 /// The area the state covers: the grid's, else the active particles' (one spacing^2 each at
 /// the ambient density, which is how the SPH lattice is laid).
@@ -59,7 +45,7 @@ void check_charge(const std::string& file, double end_time = 0.0) {
     scene.time.end_time = end_time;
     scene.output.times.clear();
   }
-  auto simulation = make(scene);
+  auto simulation = make_simulation(scene);
   const double spacing = scene.method == Method::sph && scene.sph.particle_spacing
                              ? *scene.sph.particle_spacing
                              : scene.domain.cell_size;

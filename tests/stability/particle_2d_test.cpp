@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "hybrid/hybrid_simulation.hpp"
+#include "methods/simulation_factory.hpp"
 #include "reference/sedov_taylor.hpp"
 #include "run/observer.hpp"
 #include "run/probes.hpp"
@@ -31,11 +32,6 @@ Region box_region(std::array<double, 4> box, GasState state) {
   r.box = box;
   r.state = state;
   return r;
-}
-
-std::unique_ptr<Simulation> make(const Scene& scene) {
-  if (scene.method == Method::sph) return std::make_unique<SphSimulation>(scene);
-  return std::make_unique<HybridSimulation>(scene);
 }
 
 const char* method_name(const Scene& scene) {
@@ -101,7 +97,7 @@ TEST_CASE("a point blast with its energy in one particle or one cell stays physi
           "[stability][sph][hybrid]") {
   for (Method method : {Method::sph, Method::hybrid}) {
     const Scene scene = single_cell_sedov(method);
-    auto simulation = make(scene);
+    auto simulation = make_simulation(scene);
     const Totals before = simulation->totals();
     const RunSummary summary = run_simulation(scene, *simulation, {});
     INFO(method_name(scene) << ": " << summary.outcome.failure);
@@ -148,7 +144,7 @@ TEST_CASE("Liska-Wendroff implosion in a closed box, SPH and hybrid", "[stabilit
     corner.state = {0.125, 0.0, 0.0, 0.14};
     s.regions.push_back(corner);
     s.time.end_time = 0.6;
-    auto simulation = make(s);
+    auto simulation = make_simulation(s);
     const Totals before = simulation->totals();
     const RunSummary summary = run_simulation(s, *simulation, {});
     INFO(method_name(s) << ": " << summary.outcome.failure);

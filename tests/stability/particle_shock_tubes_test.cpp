@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "hybrid/hybrid_simulation.hpp"
+#include "methods/simulation_factory.hpp"
 #include "reference/riemann_reference.hpp"
 #include "run/fvm_simulation.hpp"
 #include "run/run_loop.hpp"
@@ -63,12 +64,7 @@ struct TubeResult {
 
 TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
   const Scene scene = particle_tube(t, method, along_x);
-  std::unique_ptr<Simulation> simulation;
-  if (method == Method::sph) {
-    simulation = std::make_unique<SphSimulation>(scene);
-  } else {
-    simulation = std::make_unique<HybridSimulation>(scene);
-  }
+  const std::unique_ptr<Simulation> simulation = make_simulation(scene);
   const Totals before = simulation->totals();
   const RunSummary summary = run_simulation(scene, *simulation, {});
   INFO(t.name << (method == Method::sph ? " SPH" : " hybrid") << (along_x ? " along x" : " along y")

@@ -15,7 +15,7 @@
 #include "scene/scene_parser.hpp"
 #include "scene/section_io.hpp"
 #include "scene_run.hpp"
-#include "simulation_factory.hpp"
+#include "methods/simulation_factory.hpp"
 
 namespace blast::tools {
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // See study_runner.hpp.
 #include "study/study_runner.hpp"
-#include "simulation_factory.hpp"
+#include "methods/simulation_factory.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,5 @@
 // See simulation_factory.hpp.
-#include "simulation_factory.hpp"
+#include "methods/simulation_factory.hpp"
 
 #include <stdexcept>
 
@@ -7,7 +7,7 @@
 #include "run/fvm_simulation.hpp"
 #include "sph/sph_simulation.hpp"
 
-namespace blast::tools {
+namespace blast {
 
 std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
   switch (scene.method) {
@@ -21,4 +21,4 @@ std::unique_ptr<Simulation> make_simulation(const Scene& scene) {
   throw std::logic_error("unknown method");
 }
 
-}  // namespace blast::tools
+}  // namespace blast

@@ -1,0 +1,1 @@
+target_sources(blast_sim PRIVATE simulation_factory.cpp)
