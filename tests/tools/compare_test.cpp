@@ -27,32 +27,8 @@ BlastResult run_blast(const std::string& arguments) {
   return blast::test::run_blast(arguments, {BLAST_SOURCE_DIR, {{"OMP_NUM_THREADS", "1"}}});
 }
 
-using Row = std::map<std::string, std::string>;
-
-std::vector<Row> read_csv(const fs::path& path, std::vector<std::string>* columns = nullptr) {
-  std::istringstream in(read(path));
-  auto split = [](const std::string& line) {
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) fields.push_back(f);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
-    return fields;
-  };
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
-  if (columns) *columns = header;
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    const auto fields = split(line);
-    REQUIRE(fields.size() == header.size());
-    Row row;
-    for (std::size_t k = 0; k < header.size(); ++k) row[header[k]] = fields[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
+using Row = blast::test::CsvRow;
+using blast::test::read_csv;
 
 bool same_time(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(a, b); }
 

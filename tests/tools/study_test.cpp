@@ -16,6 +16,7 @@ namespace fs = std::filesystem;
 using blast::test::BlastResult;
 using blast::test::fresh_directory;
 using blast::test::read;
+using blast::test::read_csv;
 
 namespace {
 
@@ -28,31 +29,6 @@ fs::path write_study(const fs::path& dir, const std::string& text) {
   const fs::path path = dir / "study.toml";
   std::ofstream(path) << text;
   return path;
-}
-
-/// study.csv as rows of fields keyed by the header (no quoted commas in these studies).
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
-  std::istringstream in(read(path));
-  auto split = [](const std::string& line) {
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) fields.push_back(f);
-    if (!line.empty() && line.back() == ',') fields.emplace_back();
-    return fields;
-  };
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    const auto fields = split(line);
-    REQUIRE(fields.size() == header.size());
-    std::map<std::string, std::string> row;
-    for (std::size_t k = 0; k < header.size(); ++k) row[header[k]] = fields[k];
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 const std::string k_sod = "scene = \"" BLAST_SOURCE_DIR "/scenes/sod-x.toml\"\n";
