@@ -115,6 +115,19 @@ Primitive region_state(const Region& region, double gamma) {
   return {region.state.density, region.state.velocity_x, region.state.velocity_y, pressure};
 }
 
+SmallestInitialState smallest_initial_state(const Scene& scene) {
+  const IdealGas gas{scene.gamma};
+  SmallestInitialState smallest{scene.ambient.density, scene.ambient.pressure,
+                                gas.sound_speed(scene.ambient.density, scene.ambient.pressure)};
+  for (const Region& region : scene.regions) {
+    const Primitive q = region_state(region, scene.gamma);
+    smallest.density = std::min(smallest.density, q.density);
+    smallest.pressure = std::min(smallest.pressure, q.pressure);
+    smallest.sound_speed = std::min(smallest.sound_speed, gas.sound_speed(q.density, q.pressure));
+  }
+  return smallest;
+}
+
 /// Index of the last region containing the point, -1 for the ambient gas.
 int containing_region(const Scene& scene, double x, double y) {
   for (int r = static_cast<int>(scene.regions.size()) - 1; r >= 0; --r) {

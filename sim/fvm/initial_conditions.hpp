@@ -17,6 +17,15 @@ namespace blast {
 /// The gas state of a region (its pressure computed from `energy` when given).
 [[nodiscard]] Primitive region_state(const Region& region, double gamma);
 
+/// The smallest density, pressure and sound speed among the initial states (the ambient gas
+/// and every region's), each taken on its own: the scale of the scene's lightest gas.
+struct SmallestInitialState {
+  double density = 0.0;
+  double pressure = 0.0;
+  double sound_speed = 0.0;
+};
+[[nodiscard]] SmallestInitialState smallest_initial_state(const Scene& scene);
+
 /// Index of the last region containing the point, -1 for the ambient gas.
 [[nodiscard]] int containing_region(const Scene& scene, double x, double y);
 

@@ -40,16 +40,8 @@ hybrid::FlagCriteria flag_criteria(const Scene& scene) {
   // ambient gas and the regions). In a blast that is the ambient air; in Sod's tube the
   // low-pressure side — with the dense left side as the reference, the contact's jump of 0.16
   // was a normalised 0.05 per cell and left to the coarse FVM, which smeared it.
-  const IdealGas gas{scene.gamma};
-  double density = scene.ambient.density, pressure = scene.ambient.pressure;
-  double sound = gas.sound_speed(density, pressure);
-  for (const Region& region : scene.regions) {
-    const Primitive q = region_state(region, scene.gamma);
-    density = std::min(density, q.density);
-    pressure = std::min(pressure, q.pressure);
-    sound = std::min(sound, gas.sound_speed(q.density, q.pressure));
-  }
-  c.reference = {density, sound, sound, pressure};
+  const SmallestInitialState smallest = smallest_initial_state(scene);
+  c.reference = {smallest.density, smallest.sound_speed, smallest.sound_speed, smallest.pressure};
   c.gamma = scene.gamma;
   c.flag_expanding = p.flag_expanding;
   return c;

@@ -35,10 +35,7 @@ int MassSplitting::factor(double mass) const {
 }
 
 MassSplitting mass_splitting(const Scene& scene, double spacing) {
-  double density = scene.ambient.density;
-  for (const Region& region : scene.regions) {
-    density = std::min(density, region_state(region, scene.gamma).density);
-  }
+  const double density = smallest_initial_state(scene).density;
   return {density * spacing * spacing, scene.sph.split_mass_ratio};
 }
 
