@@ -239,6 +239,8 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
     }
   }
 
+  lay_outflow_ring(new_region, p);
+
   if (!sph_ && p.size() > 0) {
     sph_ = std::make_unique<sph::GsphSolver>(std::move(fresh), sph_box(scene_), IdealGas{gamma},
                                              scene_.sph);
@@ -247,6 +249,52 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
     sph_->refresh();
   }
   counters_.peak_particles = std::max(counters_.peak_particles, particle_count());
+}
+
+// Where the SPH region reaches an outflow side, the boundary ring goes on beyond it:
+// boundary_width ghost cells deep, on the lattice, with the state of the nearest interior cells
+// (zero gradient, the FVM's own outflow condition). Without them the particles at the side had
+// half a kernel of neighbours: their summation density fell, the deposit put that deficit in
+// the edge cells, the flags saw it, and the SPH region never left with a shock that had gone
+// out (hybrid Sod through an open end: the post-shock state 38 % off in the last cells, 592
+// particles still there). These particles only support the ones inside: they are frozen, are
+// not deposited, and are laid anew every step as the ring is.
+void HybridSimulation::lay_outflow_ring(const std::vector<std::int8_t>& new_region,
+                                        sph::ParticleArrays& p) {
+  const GridGeometry& g = fvm_.geometry();
+  const std::array<BoundaryKind, 4>& sides = simulated_domain(scene_.domain).boundary;
+  const auto open = [&](int side) { return sides[static_cast<std::size_t>(side)] ==
+                                           BoundaryKind::outflow; };
+  const int depth = params_.boundary_width;
+  const int i_low = open(0) ? -depth : 0, i_high = open(1) ? g.nx + depth : g.nx;
+  const int j_low = open(2) ? -depth : 0, j_high = open(3) ? g.ny + depth : g.ny;
+  const PrimitiveFields& q = fvm_.primitives();
+  for (int j = j_low; j < j_high; ++j) {
+    for (int i = i_low; i < i_high; ++i) {
+      const bool inside = i >= 0 && i < g.nx && j >= 0 && j < g.ny;
+      if (inside) continue;
+      const int ci = std::clamp(i, 0, g.nx - 1), cj = std::clamp(j, 0, g.ny - 1);
+      if (new_region[static_cast<std::size_t>(cj) * g.nx + ci] == kCellFvm) continue;
+      // Only where the gas leaves or rests (inflow slower than Mach 0.05, which quiet gas is):
+      // frozen particles drift with their velocity, and where the gas enters they would drift
+      // in and join the active ones on top of the gas already there (Toro's test 5, which
+      // streams in at both ends, gained 130 % of its mass).
+      const std::size_t edge = g.index(ci, cj);
+      const double outward_x = i < 0 ? -q.velocity_x[edge] : i >= g.nx ? q.velocity_x[edge] : 0.0;
+      const double outward_y = j < 0 ? -q.velocity_y[edge] : j >= g.ny ? q.velocity_y[edge] : 0.0;
+      const double slow_inflow =
+          -0.05 * fvm_.gas().sound_speed(q.density[edge], q.pressure[edge]);
+      if (outward_x < slow_inflow || outward_y < slow_inflow) continue;
+      for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
+        // The state at the site's projection on the interior cell centres.
+        const double x = std::clamp(site[0], g.x_center(0), g.x_center(g.nx - 1));
+        const double y = std::clamp(site[1], g.y_center(0), g.y_center(g.ny - 1));
+        const Primitive s = hybrid::interpolate_primitive(g, q, x, y);
+        append_particle(p, next_id_++, site[0], site[1], s, s.density * spacing_ * spacing_,
+                        scene_.gamma, kBoundary, scene_.sph.kernel_factor * spacing_);
+      }
+    }
+  }
 }
 
 // Step 6: SPH sub-steps until the SPH time reaches the FVM time.
@@ -283,8 +331,14 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
   // Conservative deposits take every particle, so that the active cells next to the boundary
   // ring see full tent weights; Eq. 24 averages the active particles only, as the paper does.
   std::vector<double> x, y, vx, vy, rho, pr, m, e;
+  const GridGeometry& grid = fvm_.geometry();
+  const double x_max = grid.x_min + grid.nx * grid.dx, y_max = grid.y_min + grid.ny * grid.dy;
   for (std::size_t n = 0; n < sph_->real_count(); ++n) {
     if (!conservative && p.region[n] == kBoundary) continue;
+    // The ring beyond an outflow side (lay_outflow_ring) is not the gas of any cell.
+    const bool outside =
+        p.x[n] < grid.x_min || p.x[n] > x_max || p.y[n] < grid.y_min || p.y[n] > y_max;
+    if (outside) continue;
     x.push_back(p.x[n]), y.push_back(p.y[n]), vx.push_back(p.vx[n]), vy.push_back(p.vy[n]);
     rho.push_back(p.density[n]), pr.push_back(p.pressure[n]), m.push_back(p.mass[n]);
     e.push_back(p.energy[n]);

@@ -71,6 +71,7 @@ class HybridSimulation final : public Simulation {
  private:
   [[nodiscard]] std::vector<std::int8_t> current_regions() const;
   void update_particles(const std::vector<std::int8_t>& new_region);
+  void lay_outflow_ring(const std::vector<std::int8_t>& new_region, sph::ParticleArrays& p);
   void sub_cycle(double dt);
   void deposit(const std::vector<std::int8_t>& region);
   void match_fvm_budget(const std::vector<Conserved>& fvm_state,

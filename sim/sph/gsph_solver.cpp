@@ -147,17 +147,20 @@ void GsphSolver::apply_walls() {
         continue;
       }
       // A particle that overshot a reflecting wall is reflected back (the ghosts' pressure
-      // keeps this rare); one that crossed an outflow side has left the domain.
+      // keeps this rare); an active one that crossed an outflow side has left the domain.
+      // (Frozen particles beyond an outflow side are supports laid there: the stand-alone
+      // lattice's frozen rows, the hybrid's ring beyond the side.)
+      const bool frozen = p.region[i] == kFrozen;
       if (c < low) {
         if (low_kind == BoundaryKind::reflect) {
           c = 2.0 * low - c, v = -v;
-        } else {
+        } else if (!frozen) {
           keep[i] = 0, removed = true;
         }
       } else if (c > high) {
         if (high_kind == BoundaryKind::reflect) {
           c = 2.0 * high - c, v = -v;
-        } else {
+        } else if (!frozen) {
           keep[i] = 0, removed = true;
         }
       }

@@ -258,11 +258,12 @@ void note(PostShock& worst, double rho, double p, double u) {
 
 }  // namespace
 
-// Fails: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9: density
-// 53.5 %, pressure 61.9 % and velocity 73.7 % off the post-shock state, and the particle region
-// does not leave with the shock: 464 particles beyond x = 0.9 at most, 256 still there at the
-// end (the four coarse cells at the open end stay SPH; the run stays physical). [!mayfail]
-// until the hybrid lets a shock and its particle region out through an open side.
+// Fails, by less: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9:
+// density 2.5 %, pressure 3.4 % and velocity 4.5 % off the post-shock state (2 % asked); the
+// particle region leaves with the shock (800 particles beyond x = 0.9 at most, none at the end).
+// Before the boundary ring went on beyond open sides (HybridSimulation::lay_outflow_ring) the
+// particles at the end had half a kernel of neighbours: 38 %, 50 % and 71 % off, and 592
+// particles stayed. [!mayfail] until the post-shock state is within 2 %.
 TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region with it",
           "[stability][hybrid][!mayfail]") {
   const Scene s = sod_leaving(Method::hybrid);
@@ -325,3 +326,4 @@ TEST_CASE("SPH: a shock leaves through an outflow end", "[stability][sph][!mayfa
   CHECK(worst.pressure < 0.02);
   CHECK(worst.velocity < 0.02);
 }
+
