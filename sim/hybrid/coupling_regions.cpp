@@ -28,7 +28,8 @@ void window_pass(const std::vector<std::uint8_t>& in, std::vector<std::uint8_t>&
   }
   for (int k = 0; k < count; ++k) {
     if (inside_axis(k + width)) inside += at(wrapped(k + width));
-    if (k - width - 1 >= -width && inside_axis(k - width - 1)) inside -= at(wrapped(k - width - 1));
+    // From k = 1 on, the entry k - width - 1 leaves the window (k = 0's started at -width).
+    if (k >= 1 && inside_axis(k - width - 1)) inside -= at(wrapped(k - width - 1));
     out[first + static_cast<std::size_t>(k) * step] = inside > 0 ? 1 : 0;
   }
 }
@@ -59,10 +60,8 @@ std::vector<std::uint8_t> erode(const std::vector<std::uint8_t>& set, int nx, in
   // The complement grown by `width` marks the cells whose square meets a cell outside the set;
   // a mirror side adds nothing the clipped square lacks (see dilate), a periodic one wraps.
   std::vector<std::uint8_t> grown = dilate(complement, nx, ny, width, sides);
-  const bool open_x_low = !sides.periodic_x && !sides.reflect_x_low;
-  const bool open_x_high = !sides.periodic_x && !sides.reflect_x_high;
-  const bool open_y_low = !sides.periodic_y && !sides.reflect_y_low;
-  const bool open_y_high = !sides.periodic_y && !sides.reflect_y_high;
+  const bool open_x_low = sides.open(0), open_x_high = sides.open(1);
+  const bool open_y_low = sides.open(2), open_y_high = sides.open(3);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const std::size_t k = static_cast<std::size_t>(j) * nx + i;

@@ -8,6 +8,17 @@ namespace blast::hybrid {
 struct GridSides {
   bool periodic_x = false, periodic_y = false;
   bool reflect_x_low = false, reflect_x_high = false, reflect_y_low = false, reflect_y_high = false;
+
+  /// An outflow side: neither periodic nor reflecting. Sides in Domain::boundary's order
+  /// (0 x low, 1 x high, 2 y low, 3 y high).
+  [[nodiscard]] bool open(int side) const {
+    const bool periodic = side < 2 ? periodic_x : periodic_y;
+    const bool reflect = side == 0   ? reflect_x_low
+                         : side == 1 ? reflect_x_high
+                         : side == 2 ? reflect_y_low
+                                     : reflect_y_high;
+    return !periodic && !reflect;
+  }
 };
 
 }  // namespace blast::hybrid

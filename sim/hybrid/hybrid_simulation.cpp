@@ -262,12 +262,9 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
 void HybridSimulation::lay_outflow_ring(const std::vector<std::int8_t>& new_region,
                                         sph::ParticleArrays& p) {
   const GridGeometry& g = fvm_.geometry();
-  const std::array<BoundaryKind, 4>& sides = simulated_domain(scene_.domain).boundary;
-  const auto open = [&](int side) { return sides[static_cast<std::size_t>(side)] ==
-                                           BoundaryKind::outflow; };
   const int depth = params_.boundary_width;
-  const int i_low = open(0) ? -depth : 0, i_high = open(1) ? g.nx + depth : g.nx;
-  const int j_low = open(2) ? -depth : 0, j_high = open(3) ? g.ny + depth : g.ny;
+  const int i_low = sides_.open(0) ? -depth : 0, i_high = sides_.open(1) ? g.nx + depth : g.nx;
+  const int j_low = sides_.open(2) ? -depth : 0, j_high = sides_.open(3) ? g.ny + depth : g.ny;
   const PrimitiveFields& q = fvm_.primitives();
   for (int j = j_low; j < j_high; ++j) {
     for (int i = i_low; i < i_high; ++i) {

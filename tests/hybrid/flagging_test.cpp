@@ -12,18 +12,6 @@ using namespace blast::hybrid;
 
 namespace {
 
-/// Brute force: 1 where some flagged cell is within the square neighbourhood of half-width w.
-std::vector<std::uint8_t> dilate_brute(const std::vector<std::uint8_t>& f, int nx, int ny, int w) {
-  std::vector<std::uint8_t> out(f.size(), 0);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-      for (int b = std::max(0, j - w); b <= std::min(ny - 1, j + w); ++b)
-        for (int a = std::max(0, i - w); a <= std::min(nx - 1, i + w); ++a)
-          if (f[static_cast<std::size_t>(b) * nx + a])
-            out[static_cast<std::size_t>(j) * nx + i] = 1;
-  return out;
-}
-
 /// Where cell index k along an axis of `count` cells stands for across the sides: periodic wraps,
 /// a mirror reflects (-1 -> 0), an outflow side has nothing there (-1).
 int side_index(int k, int count, bool periodic, bool mirror_low, bool mirror_high) {
@@ -54,9 +42,10 @@ std::vector<std::uint8_t> erode_brute(const std::vector<std::uint8_t>& set, int 
   return out;
 }
 
-/// Brute force of the dilation with periodic axes (mirrors add nothing, see dilate()).
-std::vector<std::uint8_t> dilate_brute_sides(const std::vector<std::uint8_t>& f, int nx, int ny,
-                                             int w, const GridSides& s) {
+/// Brute force of the dilation: 1 where some flagged cell is within the square neighbourhood of
+/// half-width w, seen across the sides (periodic wraps; mirrors add nothing, see dilate()).
+std::vector<std::uint8_t> dilate_brute(const std::vector<std::uint8_t>& f, int nx, int ny, int w,
+                                       const GridSides& s = {}) {
   std::vector<std::uint8_t> out(f.size(), 0);
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
@@ -115,13 +104,13 @@ TEST_CASE("dilation and erosion equal brute force across periodic, mirror and ou
     s.reflect_x_low = !s.periodic_x && (sides_code & 4);
     s.reflect_y_high = !s.periodic_y && (sides_code & 8);
     for (int w : {1, 2, 4, 7}) {
-      for (const auto [nx, ny] : {std::pair{31, 17}, std::pair{40, 4}}) {
+      for (const auto& [nx, ny] : {std::pair{31, 17}, std::pair{40, 4}}) {
         std::vector<std::uint8_t> set(static_cast<std::size_t>(nx) * ny), flags(set.size());
         for (auto& v : set) v = set_cell(rng) ? 1 : 0;
         for (auto& v : flags) v = flag_cell(rng) ? 1 : 0;
         INFO("sides " << sides_code << ", width " << w << ", " << nx << " x " << ny);
         REQUIRE(erode(set, nx, ny, w, s) == erode_brute(set, nx, ny, w, s));
-        REQUIRE(dilate(flags, nx, ny, w, s) == dilate_brute_sides(flags, nx, ny, w, s));
+        REQUIRE(dilate(flags, nx, ny, w, s) == dilate_brute(flags, nx, ny, w, s));
       }
     }
   }
