@@ -156,7 +156,7 @@ HybridSimulation::HybridSimulation(const Scene& scene)
   if (particles.size() > 0) {
     sph_ = std::make_unique<sph::GsphSolver>(std::move(particles), sph_box(scene),
                                              IdealGas{scene.gamma}, scene.sph);
-    sph_->set_frozen_drift(true);
+    sph_->set_coupled(true);
   }
   counters_.peak_particles = particle_count();
 }
@@ -185,7 +185,7 @@ double HybridSimulation::stable_time_step() {
 
 // Steps 4 and 5. Active particles stay where they are; the boundary ring is laid anew on the
 // lattice every FVM step with the FVM state (Eq. 23). During the sub-steps the boundary
-// particles drift with their frozen velocity (GsphSolver::set_frozen_drift), so the ring follows
+// particles drift with their frozen velocity (GsphSolver::set_coupled), so the ring follows
 // the active particles it supports: without it, the gas flowing through the SPH region opens a
 // gap on the upstream side that grows every step (a density deficit seen in hybrid Sod). A
 // boundary particle that drifted into an active cell is inflow from the FVM and joins the active
@@ -244,7 +244,7 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
   if (!sph_ && p.size() > 0) {
     sph_ = std::make_unique<sph::GsphSolver>(std::move(fresh), sph_box(scene_), IdealGas{gamma},
                                              scene_.sph);
-    sph_->set_frozen_drift(true);
+    sph_->set_coupled(true);
   } else if (sph_ && p.size() > 0) {
     sph_->refresh();
   }
@@ -580,7 +580,7 @@ void HybridSimulation::restore(const StateSnapshot& snapshot) {
   if (!sph_) {
     sph_ =
         std::make_unique<sph::GsphSolver>(p, sph_box(scene_), IdealGas{scene_.gamma}, scene_.sph);
-    sph_->set_frozen_drift(true);
+    sph_->set_coupled(true);
   }
   sph_->restore(std::move(p));
   counters_.peak_particles = std::max(counters_.peak_particles, particle_count());

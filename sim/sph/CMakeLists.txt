@@ -11,6 +11,7 @@ target_sources(blast_sim PRIVATE
   lattice_growth.cpp
   mass_splitting.cpp
   neighbour_list.cpp
+  outflow_layer.cpp
   particle_probes.cpp
   particles.cpp
   sph_params.cpp

@@ -11,6 +11,7 @@
 #include "sph/density.hpp"
 #include "sph/gradients.hpp"
 #include "sph/kernels.hpp"
+#include "sph/outflow_layer.hpp"
 
 namespace blast::sph {
 namespace {
@@ -107,14 +108,18 @@ void GsphSolver::step(double dt) {
 
 void GsphSolver::integrate(double dt) {
   ParticleArrays& p = particles_;
+  const bool buffers = outflow_buffers();
   const long count = static_cast<long>(real_);
 #pragma omp parallel for schedule(static) if (count >= kParallelSimpleLoops)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     if (p.region[i] == kFrozen) {
       // The hybrid's boundary layer moves with its (frozen) FVM velocity, so that it follows
-      // the active particles it supports instead of opening a gap upstream of them.
-      if (drift_frozen_) p.x[i] += dt * p.vx[i], p.y[i] += dt * p.vy[i];
+      // the active particles it supports instead of opening a gap upstream of them; an outflow
+      // buffer moves out with the gas it holds (outflow_layer.hpp).
+      if (coupled_ || (buffers && moves_out(box_, p.x[i], p.y[i], p.vx[i], p.vy[i]))) {
+        p.x[i] += dt * p.vx[i], p.y[i] += dt * p.vy[i];
+      }
       continue;
     }
     const double half_vx = p.vx[i] + 0.5 * dt * p.ax[i];
@@ -131,8 +136,29 @@ void GsphSolver::apply_walls() {
   ParticleArrays& p = particles_;
   std::vector<char> keep(real_, 1);
   bool removed = false;
+  const bool buffers = outflow_buffers();
+  const double reach = 2.0 * kernel_support();  // of the pilot sums, in units of h
+  // Wraps coordinate c across a periodic axis; false if the axis is not periodic.
+  auto wrap = [&](int axis, double& c) {
+    if (box_.kind[axis == 0 ? 0 : 2] != BoundaryKind::periodic) return false;
+    const double low = axis == 0 ? box_.x_min : box_.y_min;
+    const double high = axis == 0 ? box_.x_max : box_.y_max;
+    const double period = high - low;
+    if (c < low) c += period * std::ceil((low - c) / period);
+    if (c >= high) c -= period * std::floor((c - low) / period);
+    return true;
+  };
   for (std::size_t i = 0; i < real_; ++i) {
-    if (p.region[i] == kFrozen && !drift_frozen_) continue;
+    if (p.region[i] == kFrozen && !coupled_) {
+      if (!buffers) continue;
+      // An outflow buffer particle drifts (across a periodic axis too), and once no pilot sum
+      // inside reaches it, it has gone.
+      wrap(0, p.x[i]), wrap(1, p.y[i]);
+      if (distance_beyond_outflow(box_, p.x[i], p.y[i]) > reach * p.h[i]) {
+        keep[i] = 0, removed = true;
+      }
+      continue;
+    }
     for (int axis = 0; axis < 2; ++axis) {
       double& c = axis == 0 ? p.x[i] : p.y[i];
       double& v = axis == 0 ? p.vx[i] : p.vy[i];
@@ -140,27 +166,23 @@ void GsphSolver::apply_walls() {
       const double high = axis == 0 ? box_.x_max : box_.y_max;
       const BoundaryKind low_kind = box_.kind[axis == 0 ? 0 : 2];
       const BoundaryKind high_kind = box_.kind[axis == 0 ? 1 : 3];
-      if (low_kind == BoundaryKind::periodic) {
-        const double period = high - low;
-        if (c < low) c += period * std::ceil((low - c) / period);
-        if (c >= high) c -= period * std::floor((c - low) / period);
-        continue;
-      }
+      if (wrap(axis, c)) continue;
       // A particle that overshot a reflecting wall is reflected back (the ghosts' pressure
-      // keeps this rare); an active one that crossed an outflow side has left the domain.
-      // (Frozen particles beyond an outflow side are supports laid there: the stand-alone
-      // lattice's frozen rows, the hybrid's ring beyond the side.)
+      // keeps this rare); an active one that crossed an outflow side has left the domain: it
+      // joins the outflow buffer (outflow_layer.hpp) or, without one, is removed. (Frozen
+      // particles beyond an outflow side are supports laid there: the stand-alone lattice's
+      // frozen rows and buffer, the hybrid's ring beyond the side.)
       const bool frozen = p.region[i] == kFrozen;
-      if (c < low) {
-        if (low_kind == BoundaryKind::reflect) {
-          c = 2.0 * low - c, v = -v;
-        } else if (!frozen) {
-          keep[i] = 0, removed = true;
-        }
-      } else if (c > high) {
-        if (high_kind == BoundaryKind::reflect) {
-          c = 2.0 * high - c, v = -v;
-        } else if (!frozen) {
+      const bool out = (c < low && low_kind == BoundaryKind::outflow) ||
+                       (c > high && high_kind == BoundaryKind::outflow);
+      if (c < low && low_kind == BoundaryKind::reflect) {
+        c = 2.0 * low - c, v = -v;
+      } else if (c > high && high_kind == BoundaryKind::reflect) {
+        c = 2.0 * high - c, v = -v;
+      } else if (out && !frozen) {
+        if (buffers) {
+          p.region[i] = kFrozen;
+        } else {
           keep[i] = 0, removed = true;
         }
       }
@@ -206,6 +228,7 @@ void GsphSolver::prepare() {
   double clock = omp_get_wtime();
   particles_.resize(real_);  // drop last step's ghosts
   apply_walls();
+  if (outflow_buffers()) refresh_outflow_buffers(particles_, real_, box_, gas_);
   sort_spatially();
   lap(times_.walls_and_sort, clock);
 

@@ -10,7 +10,9 @@
 //      energy exactly: v' = v + dt a/2, v <- v + dt a, e <- e + dt (dE/dt - v' . a),
 //      x <- x + dt v';
 //   4. walls: periodic wrap, reflection at reflecting walls, removal of active particles that
-//      left through an outflow side;
+//      left through an outflow side; with [sph] outflow = "zero-gradient" (the default) it
+//      joins the buffer beyond the side instead, which takes the state of the gas just inside
+//      (outflow_layer.hpp);
 //   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
 //   6. ghosts; pilot number density n~ with 2h and h = eta n~^(-1/2) (the pilot density
 //      rho~ = m n~); ghosts again, as wide as the new h needs; neighbour lists; summation
@@ -18,7 +20,8 @@
 //      real particles' state and h, which is what a state file holds: restore() redoes that
 //      part and a restarted run continues bit for bit.
 // Frozen boundary particles hold position, velocity, density, pressure, energy and h; with
-// set_frozen_drift(true) (the hybrid's boundary layer) they move with their frozen velocity.
+// set_coupled(true) (the hybrid's boundary layer) they move with their frozen velocity and only
+// the coupling sets their state.
 #pragma once
 
 #include <cstddef>
@@ -83,8 +86,10 @@ class GsphSolver {
   [[nodiscard]] const SolverCounters& counters() const { return counters_; }
   [[nodiscard]] const StageTimes& stage_times() const { return times_; }
   [[nodiscard]] double kernel_support() const;
-  /// Frozen particles move with their own (frozen) velocity during steps; off by default.
-  void set_frozen_drift(bool drift) { drift_frozen_ = drift; }
+  /// The coupling (the hybrid) owns the frozen particles: they move with their own (frozen)
+  /// velocity during steps, and the layers beyond outflow sides are the coupling's to lay (no
+  /// zero-gradient refresh, sph/outflow_layer.hpp). Off by default (stand-alone SPH).
+  void set_coupled(bool coupled) { coupled_ = coupled; }
 
  private:
   template <class Kernel>
@@ -97,6 +102,10 @@ class GsphSolver {
   void sort_spatially();
   void integrate(double dt);
   [[nodiscard]] double max_smoothing_length() const;
+  /// Whether the frozen particles beyond outflow sides are a zero-gradient buffer.
+  [[nodiscard]] bool outflow_buffers() const {
+    return !coupled_ && params_.outflow == SphOutflow::zero_gradient;
+  }
   [[nodiscard]] double min_smoothing_length() const;
 
   ParticleArrays particles_;
@@ -113,7 +122,7 @@ class GsphSolver {
   ForceLoop forces_;
   SolverCounters counters_;
   StageTimes times_;
-  bool drift_frozen_ = false;
+  bool coupled_ = false;
 };
 
 }  // namespace blast::sph

@@ -43,7 +43,13 @@ const SectionSpec& sph_section() {
                   "initial lattice squares heavier than this times the lightest initial gas's "
                   "rho dx^2 (a blast's charge; the blast scenes use 4) are laid as n x n equal "
                   "lighter particles; 0 = never split (every particle rho dx^2)",
-                  at_least(0.0, "0 or >= 1"))},
+                  at_least(0.0, "0 or >= 1")),
+       string_param("outflow", "\"zero-gradient\"",
+                    "outflow sides: a buffer of frozen particles that takes the state of the gas "
+                    "leaving next to it and drifts out with it (zero-gradient), or frozen "
+                    "particles holding the initial state (frozen, the paper's: a wall to a "
+                    "leaving shock)",
+                    {"zero-gradient", "frozen"})},
       {}};
   return spec;
 }
@@ -71,6 +77,7 @@ SphParams read_sph_params(SectionReader& in) {
   p.radial_velocity = in.real("radial_velocity");
   p.radial_center = in.optional_real_array<2>("radial_center");
   p.split_mass_ratio = in.real("split_mass_ratio");
+  p.outflow = in.string("outflow") == "frozen" ? SphOutflow::frozen : SphOutflow::zero_gradient;
   if (p.split_mass_ratio > 0.0 && p.split_mass_ratio < 1.0) {
     // Below 1 even the lightest gas would be split: every particle finer than asked.
     in.problem("split_mass_ratio", "split_mass_ratio = " + format_real(p.split_mass_ratio) +
@@ -92,6 +99,7 @@ void write_sph_params(const SphParams& p, SectionWriter& out) {
   out.real("radial_velocity", p.radial_velocity);
   if (p.radial_center) out.reals("radial_center", *p.radial_center);
   out.real("split_mass_ratio", p.split_mass_ratio);
+  out.string("outflow", p.outflow == SphOutflow::frozen ? "frozen" : "zero-gradient");
 }
 
 }  // namespace blast

@@ -34,6 +34,12 @@ enum class SphInterpolation {
   linear = 1,  ///< 1/rho linear between the pair: V^2 = h^2 C^2 / 4 + D^2 (the paper's)
 };
 
+/// What lies beyond an outflow side (sph/outflow_layer.hpp).
+enum class SphOutflow {
+  zero_gradient,  ///< a buffer with the state of the gas leaving next to it, drifting out
+  frozen,         ///< frozen particles with the initial state (the paper's; a wall to a shock)
+};
+
 struct SphParams {
   /// Lattice spacing of the initial particles; unset = the domain's cell_size.
   std::optional<double> particle_spacing;
@@ -55,6 +61,7 @@ struct SphParams {
   /// rho dx^2 are laid as n x n equal particles (sph/mass_splitting.hpp); 0 = never (the
   /// paper's lattice). The blast scenes set 4: their charge is 816 times the air's.
   double split_mass_ratio = 0.0;
+  SphOutflow outflow = SphOutflow::zero_gradient;
   friend bool operator==(const SphParams&, const SphParams&) = default;
 };
 

@@ -301,10 +301,13 @@ TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region wi
   CHECK(watch.last_beyond_ == 0);
 }
 
-// Fails: SPH's open end is frozen particles, which the shock hits as a wall. Measured at t = 0.5
-// (0.1 after the shock reached x = 1), in 0.9 < x < 1: density 26.8 %, pressure 33.0 % and
-// velocity 10.4 % off the post-shock state (the run itself stays physical). [!mayfail] until
-// SPH has a boundary that lets a shock out (or the scene uses the hybrid, whose FVM does).
+// Fails, by less: measured at t = 0.5 (0.1 after the shock reached x = 1), in 0.9 < x < 1, with
+// the zero-gradient outflow buffer (sph/outflow_layer.hpp, the default): density 3.8 %, pressure
+// 5.3 % and velocity 5.1 % off the post-shock state. The rest is the buffer's start: the lattice
+// rows beyond the side, laid at the pre-shock spacing, take the shocked state and drift out,
+// and while they go the particles next to them count fewer neighbours (a reflected rarefaction,
+// then a plateau of about rho = 0.256). With the paper's frozen particles (outflow = "frozen"),
+// which the shock hits as a wall: 26.8 %, 33.0 % and 10.4 %. [!mayfail] until within 2 %.
 TEST_CASE("SPH: a shock leaves through an outflow end", "[stability][sph][!mayfail]") {
   const Scene s = sod_leaving(Method::sph);
   SphSimulation simulation(s);
@@ -326,4 +329,3 @@ TEST_CASE("SPH: a shock leaves through an outflow end", "[stability][sph][!mayfa
   CHECK(worst.pressure < 0.02);
   CHECK(worst.velocity < 0.02);
 }
-
