@@ -93,8 +93,12 @@ void read_section(const toml::table& root, const std::string& source, Compare& c
       in.problem("methods", what);
     }
   }
-  if (in.valid("methods") && table->contains("methods") && c.methods.empty() && !c.reference) {
-    in.problem("methods", "methods must name at least one method");
+  if (in.valid("methods") && table->contains("methods") && c.methods.empty()) {
+    // The reference takes its charge, gas and domain from the first method's scene.
+    in.problem("methods", c.reference ? "methods = [\"reference\"] alone: the reference takes "
+                                        "its charge, gas and radius from a method's scene; name "
+                                        "at least one of fvm, sph, hybrid"
+                                      : "methods must name at least one method");
   }
   namespace fs = std::filesystem;
   for (Method m : k_methods) {

@@ -201,6 +201,16 @@ TEST_CASE("compare file errors name the file, the line and the key, and nothing 
   CHECK(s.exit_code == 2);
   CHECK_THAT(s.output, Catch::Contains("[compare] sph scene: --set sph.kernel_factr=1.5"));
   CHECK_FALSE(fs::exists(dir / "compare-tiny"));
+
+  // The reference alone has no scene to take its charge from (this ended in an uncaught
+  // std::invalid_argument before it was checked here).
+  const BlastResult alone = run_blast("compare " + good.string() + " --output " + dir.string() +
+                                      " --set 'compare.methods=[\"reference\"]'");
+  INFO(alone.output);
+  CHECK(alone.exit_code == 2);
+  CHECK_THAT(alone.output, Catch::Contains("methods = [\"reference\"] alone") &&
+                               Catch::Contains("name at least one of fvm, sph, hybrid"));
+  CHECK_FALSE(fs::exists(dir / "compare-tiny"));
 }
 
 TEST_CASE("an unwritable report folder is refused before anything runs", "[compare]") {
