@@ -41,6 +41,7 @@
 #include <utility>
 
 #include "fvm/ctu_rows.hpp"
+#include "fvm/health_check.hpp"
 #include "fvm/riemann_rows.hpp"
 
 namespace blast {
@@ -157,6 +158,22 @@ double CtuSolver::cfl_time_step() const {
 }
 
 void CtuSolver::advance(double dt) {
+  advance_once(dt);
+  if (all_interior_physical(geometry_, conserved_)) return;
+  // After advance_once's swap, updated_ holds the step's start, ghost cells and all.
+  std::swap(conserved_, updated_);
+  advance_first_order(dt);
+  ++fallbacks_.first_order_steps;
+}
+
+void CtuSolver::advance_first_order(double dt) {
+  first_order_ = true;
+  advance_once(0.5 * dt);
+  advance_once(0.5 * dt);
+  first_order_ = false;
+}
+
+void CtuSolver::advance_once(double dt) {
   fill_ghost_cells(geometry_, boundaries_, conserved_);  // step 1; step 3 is done by the tiles
   // Steps 4-10, tile by tile: tiles_x columns of tiles times `strips` rows of them.
   const GridGeometry& g = geometry_;
@@ -199,7 +216,9 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
   const int w = tile.i_end - tile.i_begin, j0 = tile.j_begin, j1 = tile.j_end;
   const double gamma = gas_.gamma;
   const FluxRowFunction riemann = flux_row_function(params_.riemann);
-  const bool flatten = params_.flattening;
+  // The first-order fallback: a flattening coefficient of 0 removes every slope (the traced
+  // states are the cell values) and a zero transverse weight every correction.
+  const bool flatten = params_.flattening && !first_order_;
   const bool fourth_order = params_.limiter == SlopeLimiter::mc_fourth_order;
   const double viscosity = params_.artificial_viscosity;
   const FlatteningParams fp{params_.flattening_z0, params_.flattening_z1, params_.flattening_delta};
@@ -265,7 +284,7 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
       ctu::mc_slope_row(c, cy, -1, w + 1, rows.mc_y[TileRows::ring3(r)]);
     }
   };
-  if (!flatten) std::fill(rows.flattening - 1, rows.flattening + w + 1, 1.0);
+  if (!flatten) std::fill(rows.flattening - 1, rows.flattening + w + 1, first_order_ ? 0.0 : 1.0);
   for (int r = j0 - 4; r <= j0; ++r) compute_cells(r);
   prepare_row_along_y(j0 - 2);
   compute_cells(j0 + 1);
@@ -319,7 +338,9 @@ void CtuSolver::sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows,
     riemann(rows.top[before], rows.bottom, -1, w + 1, gamma, rows.predictor_y[now]);
     // Steps 7-9 for the y faces below row r: transverse correction by the x predictor fluxes of
     // the two rows, second solve, artificial viscosity.
-    const double dt_over_2dx = dt / (2.0 * g.dx), dt_over_2dy = dt / (2.0 * g.dy);
+    const double transverse = first_order_ ? 0.0 : 1.0;
+    const double dt_over_2dx = transverse * dt / (2.0 * g.dx);
+    const double dt_over_2dy = transverse * dt / (2.0 * g.dy);
     const int y_faces_end = r < j1 || j1 == g.ny ? w : 0;  // face row j1 belongs above
     corrected_fallbacks += ctu::corrected_row(rows.top[before], rows.predictor_x[before],
                                               rows.predictor_x[before].shifted(1), dt_over_2dx,

@@ -23,6 +23,8 @@ struct TileRows;
 struct FvmFallbackCounts {
   std::int64_t traced_face_states = 0;      ///< traced state non-positive: used the cell value
   std::int64_t transverse_corrections = 0;  ///< corrected state non-positive: dropped correction
+  /// Steps whose update left a cell non-physical, redone as two first-order half steps.
+  std::int64_t first_order_steps = 0;
 };
 
 class CtuSolver {
@@ -49,6 +51,9 @@ class CtuSolver {
 
   /// Advances the conserved state by dt (steps 1-10 of the notes), from the conserved state
   /// alone. Does not touch primitives(): they still describe the state they were made from.
+  /// A step that leaves an interior cell with a non-positive or non-finite density or pressure
+  /// is redone from its start as two first-order half steps (see advance_first_order); if even
+  /// they fail, the bad state is left for the run's health check to report.
   void advance(double dt);
 
   /// Bytes the solver allocates for a grid (fields and scratch), for `blast run --plan`.
@@ -60,6 +65,14 @@ class CtuSolver {
   struct Tile {
     int i_begin, i_end, j_begin, j_end;
   };
+
+  /// One step of the second-order scheme, or of the first-order one while first_order_ is set.
+  void advance_once(double dt);
+  /// The positivity fallback: donor-cell Godunov (no slopes, no transverse corrections), two
+  /// half steps. With the Riemann solvers' fluxes this is positive for Courant numbers summed
+  /// over both axes up to 1 (a convex combination of 1D Godunov updates; Perthame & Shu 1996
+  /// for HLLE-type fluxes), which the half steps give for any CFL <= 1.
+  void advance_first_order(double dt);
 
   /// Steps 4-10 on a tile: updated_ gets the new state of its cells; adds its fallbacks.
   void sweep_tile(const Tile& tile, double dt, ctu::TileRows& rows, std::int64_t& traced_fallbacks,
@@ -73,6 +86,7 @@ class CtuSolver {
   ConservedFields conserved_;
   PrimitiveFields primitives_;
   FvmFallbackCounts fallbacks_;
+  bool first_order_ = false;  ///< sweep_tile: zero slopes, no transverse corrections
 
   // Scratch, reused every step (see ctu_solver.cpp, "Organisation").
   ConservedFields updated_;  ///< step 10 writes here, then it is swapped with conserved_

@@ -16,8 +16,30 @@ std::string BadCell::describe() const {
   return out.str();
 }
 
+bool all_interior_physical(const GridGeometry& g, const ConservedFields& fields) {
+  long bad = 0;
+#pragma omp parallel for reduction(+ : bad) schedule(static)
+  for (int j = 0; j < g.ny; ++j) {
+    const std::size_t row = g.index(0, j);
+    const double* rho = fields.density.data() + row;
+    const double* mx = fields.momentum_x.data() + row;
+    const double* my = fields.momentum_y.data() + row;
+    const double* energy = fields.energy.data() + row;
+#pragma omp simd reduction(+ : bad)
+    for (int i = 0; i < g.nx; ++i) {
+      // 2 rho E - |m|^2 = 2 rho^2 p / (gamma - 1): NaN or infinite if anything is, and the
+      // comparisons are false for NaN.
+      const double margin = 2.0 * rho[i] * energy[i] - (mx[i] * mx[i] + my[i] * my[i]);
+      const bool good = rho[i] > 0.0 && margin > 0.0 && std::abs(margin) <= 1.7976931348623157e308;
+      bad += !good;
+    }
+  }
+  return bad == 0;
+}
+
 std::optional<BadCell> find_bad_cell(const GridGeometry& g, const ConservedFields& fields,
                                      const IdealGas& gas) {
+  if (all_interior_physical(g, fields)) return std::nullopt;  // the common case, cheaply
   long bad = 0;
   long first = -1;  // j * nx + i of the first bad cell
 #pragma omp parallel for reduction(+ : bad) schedule(static)

@@ -19,6 +19,11 @@ struct BadCell {
   [[nodiscard]] std::string describe() const;
 };
 
+/// Whether every interior cell has a finite, positive density and pressure: the quick test the
+/// solver makes after every step (no division: p > 0 is 2 rho E > |rho u|^2 for rho > 0).
+[[nodiscard]] bool all_interior_physical(const GridGeometry& geometry,
+                                         const ConservedFields& fields);
+
 /// Returns the first interior cell whose density or pressure is not finite and positive.
 [[nodiscard]] std::optional<BadCell> find_bad_cell(const GridGeometry& geometry,
                                                    const ConservedFields& fields,

@@ -92,6 +92,7 @@ void FvmSimulation::grow_while_near_edge() {
                            old_window.j_begin - w.j_begin, ambient_);
     earlier_fallbacks_.traced_face_states += solver_->fallbacks().traced_face_states;
     earlier_fallbacks_.transverse_corrections += solver_->fallbacks().transverse_corrections;
+    earlier_fallbacks_.first_order_steps += solver_->fallbacks().first_order_steps;
     solver_ = std::move(larger);
     fill_ghost_cells(solver_->geometry(), boundaries_, solver_->conserved());
     const GridGeometry& g = solver_->geometry();
@@ -182,7 +183,9 @@ std::vector<std::pair<std::string, double>> FvmSimulation::counters() const {
       {"fvm traced face states reset to cell values",
        static_cast<double>(f.traced_face_states + earlier_fallbacks_.traced_face_states)},
       {"fvm transverse corrections dropped",
-       static_cast<double>(f.transverse_corrections + earlier_fallbacks_.transverse_corrections)}};
+       static_cast<double>(f.transverse_corrections + earlier_fallbacks_.transverse_corrections)},
+      {"fvm steps redone first order (a cell went non-physical)",
+       static_cast<double>(f.first_order_steps + earlier_fallbacks_.first_order_steps)}};
   if (growth_) list.emplace_back("fvm domain growths", static_cast<double>(events_.size()));
   return list;
 }

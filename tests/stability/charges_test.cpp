@@ -13,6 +13,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "methods/simulation_factory.hpp"
 #include "run/run_loop.hpp"
@@ -38,8 +40,11 @@ double covered_area(const Simulation& simulation, double spacing) {
   return active * spacing * spacing;
 }
 
-void check_charge(const std::string& file, double end_time = 0.0) {
-  Scene scene = load_scene(std::string(BLAST_SOURCE_DIR) + "/scenes/" + file);
+/// Runs the charge; returns the simulation's counters (for the tests that look at them).
+std::vector<std::pair<std::string, double>> check_charge(
+    const std::string& file, double end_time = 0.0,
+    const std::vector<std::string>& overrides = {}) {
+  Scene scene = load_scene(std::string(BLAST_SOURCE_DIR) + "/scenes/" + file, overrides);
   scene.time.max_steps = 200;
   if (end_time > 0.0) {
     scene.time.end_time = end_time;
@@ -69,6 +74,16 @@ void check_charge(const std::string& file, double end_time = 0.0) {
             << " s, relative energy change " << energy_change << " (" << raw_change
             << " before the added ambient gas)\n";
   CHECK(energy_change < 1e-9);
+  return simulation->counters();
+}
+
+double counter(const std::vector<std::pair<std::string, double>>& counters,
+               const std::string& name) {
+  for (const auto& [key, value] : counters) {
+    if (key == name) return value;
+  }
+  FAIL("no counter " << name);
+  return 0.0;
 }
 
 }  // namespace
@@ -76,6 +91,19 @@ void check_charge(const std::string& file, double end_time = 0.0) {
 TEST_CASE("the 1 kt and 10 kt charges, FVM: 200 steps of the Eq. 25 schedule", "[stability][fvm]") {
   check_charge("blast-1kt-fvm.toml");
   check_charge("blast-10kt-fvm.toml");
+}
+
+// The 1 kt charge (r = 0.288 m) in one 80 cm cell of a fixed 100 m box, 125^2 cells: the
+// cell holds 41 % charge (408 kg/m^3, 8.6e12 Pa) among ambient cells. The second-order step
+// emptied it to a negative pressure at step 69 (t = 7.0 us: cell (62, 62), density 10.1,
+// pressure -1.49e8 Pa); CtuSolver now redoes such a step as two first-order half steps (46 of
+// the 202 steps to 631 us, where the radius is 2.0 % inside the radial reference's).
+TEST_CASE("FVM: a charge inside one coarse cell through the Eq. 25 schedule", "[stability][fvm]") {
+  const auto counters =
+      check_charge("blast-1kt-fvm.toml", 0.0,
+                   {"domain_growth.enabled=false", "domain.cell_size=0.8", "domain.x=[-50.0,50.0]",
+                    "domain.y=[-50.0,50.0]"});
+  CHECK(counter(counters, "fvm steps redone first order (a cell went non-physical)") > 0.0);
 }
 
 TEST_CASE("the 1 kt charge with SPH through the Eq. 25 schedule to 30 us", "[stability][sph]") {
