@@ -1,7 +1,7 @@
 // The exact star states of the GSPH pairs' Riemann problems, solved many at a time: the same
 // method as riemann/exact.cpp (Toro, 3rd ed., ch. 4: Newton-Raphson on f(p) = f_L + f_R + du,
 // eqs. 4.5-4.9 and 4.37, from the adaptive guess of sec. 9.5.1, with the same stopping rule,
-// relative change below 1e-12), with the same answer to round-off, but about ten times cheaper:
+// relative change below 1e-12), with the same answer to about 1e-12, but far cheaper:
 //   1. One Newton iteration is a dependent chain (a power, three divisions) of a few hundred
 //      cycles: solved one after another, the problems of a particle's pairs leave the core idle.
 //      A batch holds the problems of many pairs as a struct of arrays and iterates all of them
@@ -14,6 +14,15 @@
 //      with the inline log and exp of fast_log.hpp and fast_exp.hpp, which vectorise.
 //   3. The side constants (c_K, A_K, B_K, 2 c_K / (gamma - 1), 1 / (rho_K c_K)) are computed once
 //      per problem, the gamma constants once per step.
+//   4. Most GSPH pairs are neighbours in smooth flow (94 % of sod-sph's), where PVRS is the guess
+//      and one Newton step meets the tolerance. So the guess's TRRS and TSRS (three powers, two
+//      roots) are computed only for the lanes that are not smooth, gathered into a list; and a
+//      converged lane answers with the point it evaluated (its error is the step's size, below
+//      1e-12 relative) and the u* of the f_K values in hand, instead of evaluating f_K again at
+//      the step's result (riemann/exact.cpp returns that next iterate: the two answers differ
+//      by less than 1e-12 relative). Measured with callgrind on sod-sph (22 steps): the solver
+//      1.59e9 -> 1.18e9 instructions with the first, 0.86e9 with both; the whole run 3.99e9 ->
+//      3.25e9 (-19 %).
 // The rare problems outside this path - data that generate vacuum (eq. 4.40), a vacuum state, an
 // iteration that does not converge or leaves the finite numbers - go to exact_star_state, which
 // handles them explicitly (vacuum fronts, bisection). The FVM keeps calling exact_star_state
@@ -102,14 +111,29 @@ struct SideConstants {
 
 /// The adaptive initial guess, sec. 9.5.1, as riemann/exact.cpp: PVRS where the data are smooth,
 /// else TRRS (two rarefactions, when p_PVRS < p_min) or TSRS (two shocks at p_PVRS); half the
-/// sum of the pressures if that is not a positive number.
-[[gnu::always_inline]] [[nodiscard]] inline double initial_guess(double rho_l, double u_l, double p_l, double rho_r,
-                                          double u_r, double p_r, const SideConstants& l,
-                                          const SideConstants& r, const GammaConstants& g) {
+/// sum of the pressures if that is not a positive number. In two parts, so that the batch
+/// computes the costly TRRS and TSRS (three powers, two roots) only for the few problems that are
+/// not smooth: pvrs_guess for every problem, rough_guess for the others.
+[[gnu::always_inline]] [[nodiscard]] inline double pvrs_guess(double rho_l, double u_l, double p_l,
+                                                              double rho_r, double u_r, double p_r,
+                                                              const SideConstants& l,
+                                                              const SideConstants& r, bool& smooth) {
   const double du = u_r - u_l;
   const double p_min = std::min(p_l, p_r), p_max = std::max(p_l, p_r);
   const double pvrs = std::max(
       0.0, 0.5 * (p_l + p_r) - 0.125 * du * (rho_l + rho_r) * (l.sound_speed + r.sound_speed));
+  smooth = (p_max <= 2.0 * p_min) & (p_min <= pvrs) & (pvrs <= p_max);
+  return pvrs;  // positive and finite where smooth: p_min > 0
+}
+
+/// The guess of a problem that pvrs_guess found not smooth.
+[[gnu::always_inline]] [[nodiscard]] inline double rough_guess(double u_l, double p_l, double u_r,
+                                                               double p_r, double pvrs,
+                                                               const SideConstants& l,
+                                                               const SideConstants& r,
+                                                               const GammaConstants& g) {
+  const double du = u_r - u_l;
+  const double p_min = std::min(p_l, p_r);
   const double numerator = l.sound_speed + r.sound_speed - 0.5 * (g.gamma - 1.0) * du;
   const double denominator =
       l.sound_speed * power(l.inv_pressure, g.beta) + r.sound_speed * power(r.inv_pressure, g.beta);
@@ -117,35 +141,40 @@ struct SideConstants {
   const double g_l = std::sqrt(l.shock_a / (l.shock_b + pvrs));
   const double g_r = std::sqrt(r.shock_a / (r.shock_b + pvrs));
   const double tsrs = (g_l * p_l + g_r * p_r - du) / (g_l + g_r);
-  const bool smooth = (p_max <= 2.0 * p_min) & (p_min <= pvrs) & (pvrs <= p_max);
-  const double guess = smooth ? pvrs : pvrs < p_min ? trrs : tsrs;
+  const double guess = pvrs < p_min ? trrs : tsrs;
   const bool usable = (guess > 0.0) & (guess <= std::numeric_limits<double>::max());
   return usable ? guess : 0.5 * (p_l + p_r);
 }
 
-/// One Newton step on lane data: updates p and returns the new status.
-[[gnu::always_inline]] [[nodiscard]] inline double newton_step(double& p, double du, double p_l, double p_r,
-                                        const SideConstants& l, const SideConstants& r,
-                                        double beta) {
+/// The whole guess of one problem.
+[[gnu::always_inline]] [[nodiscard]] inline double initial_guess(double rho_l, double u_l, double p_l, double rho_r,
+                                          double u_r, double p_r, const SideConstants& l,
+                                          const SideConstants& r, const GammaConstants& g) {
+  bool smooth = false;
+  const double pvrs = pvrs_guess(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, smooth);
+  return smooth ? pvrs : rough_guess(u_l, p_l, u_r, p_r, pvrs, l, r, g);
+}
+
+/// One Newton step on lane data, from p: returns the new status. Iterating, p becomes the next
+/// iterate; converged (the step changed p by less than the tolerance, relative), p stays the
+/// point just evaluated, whose error the step measures, and u_star is its u* (eq. 4.9), from
+/// the values f_K(p) in hand: the evaluation a separate u* pass would repeat is saved.
+[[gnu::always_inline]] [[nodiscard]] inline double newton_step(double& p, double& u_star,
+                                                               double u_l, double u_r, double p_l,
+                                                               double p_r, const SideConstants& l,
+                                                               const SideConstants& r,
+                                                               double beta) {
   double value_l, derivative_l, value_r, derivative_r;
   side_function(p, p_l, l, beta, value_l, derivative_l);
   side_function(p, p_r, r, beta, value_r, derivative_r);
-  double next = p - (value_l + value_r + du) / (derivative_l + derivative_r);
+  double next = p - (value_l + value_r + (u_r - u_l)) / (derivative_l + derivative_r);
   const bool finite = std::abs(next) <= std::numeric_limits<double>::max();  // false for NaN
   next = next <= 0.0 ? 0.5 * p : next;
   const double relative_change = 2.0 * std::abs(next - p) / (next + p);
-  p = finite ? next : p;
-  return !finite ? kFullSolver : relative_change < kRelativeTolerance ? kConverged : kIterating;
-}
-
-/// u* from eq. 4.9 at the converged p.
-[[gnu::always_inline]] [[nodiscard]] inline double star_velocity(double p, double u_l, double u_r, double p_l, double p_r,
-                                          const SideConstants& l, const SideConstants& r,
-                                          double beta) {
-  double value_l, derivative_l, value_r, derivative_r;
-  side_function(p, p_l, l, beta, value_l, derivative_l);
-  side_function(p, p_r, r, beta, value_r, derivative_r);
-  return 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l);
+  const bool converged = finite & (relative_change < kRelativeTolerance);
+  u_star = 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l);
+  p = finite & !converged ? next : p;
+  return !finite ? kFullSolver : converged ? kConverged : kIterating;
 }
 
 /// No vacuum state and no vacuum generated (eq. 4.40): the Newton path applies.
@@ -173,8 +202,9 @@ struct SideConstants {
   }
   double p = initial_guess(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, g);
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    const double status = newton_step(p, u_r - u_l, p_l, p_r, l, r, g.beta);
-    if (status == kConverged) return {p, star_velocity(p, u_l, u_r, p_l, p_r, l, r, g.beta)};
+    double u_star = 0.0;
+    const double status = newton_step(p, u_star, u_l, u_r, p_l, p_r, l, r, g.beta);
+    if (status == kConverged) return {p, u_star};
     if (status == kFullSolver) break;
   }
   return exact_star_state(left, right, g.gamma);
@@ -268,7 +298,12 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
   const double *rho_r = rho_r_.data(), *u_r = u_r_.data(), *p_r = p_r_.data();
   const SidePointers left(left_), right(right_);
   double *p = p_.data(), *u = u_.data(), *status = status_.data();
-  // 1. Side constants, the vacuum test and the initial guess.
+  // 1. Side constants, the vacuum test and the initial guess: PVRS for every problem, then
+  //    TRRS / TSRS for the few that are not smooth (most GSPH pairs are neighbours in a smooth
+  //    flow: 94 % in sod-sph), gathered into a list as the iterations below do.
+  if (active_.size() < size_) active_.resize(rho_l_.size());
+  std::uint32_t* lanes = active_.data();
+  double* smooth = u_.data();  // u* is written only at step 3: scratch until then
 #pragma omp simd
   for (long k = 0; k < n; ++k) {
     const SideConstants l = side_constants(rho_l[k], p_l[k], g);
@@ -276,7 +311,19 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
     left.store(k, l), right.store(k, r);
     const bool newton = newton_applies(rho_l[k], u_l[k], rho_r[k], u_r[k], l, r, g);
     status[k] = newton ? kIterating : kFullSolver;
-    p[k] = initial_guess(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, g);
+    bool is_smooth = false;
+    p[k] = pvrs_guess(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, is_smooth);
+    smooth[k] = is_smooth ? 1.0 : 0.0;
+  }
+  long rough = 0;
+  for (long k = 0; k < n; ++k) {
+    lanes[rough] = static_cast<std::uint32_t>(k);
+    rough += smooth[k] == 0.0;
+  }
+#pragma omp simd
+  for (long a = 0; a < rough; ++a) {
+    const std::uint32_t k = lanes[a];
+    p[k] = rough_guess(u_l[k], p_l[k], u_r[k], p_r[k], p[k], left.load(k), right.load(k), g);
   }
   // 2. Newton iterations until every lane has converged or left for the full solver. The first
   //    runs over every lane; the later ones only over the lanes still iterating, gathered into
@@ -284,15 +331,14 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
   //    until the slowest is done spent most of the solver's time on finished lanes).
 #pragma omp simd
   for (long k = 0; k < n; ++k) {
-    double pk = p[k];
-    const double s = newton_step(pk, u_r[k] - u_l[k], p_l[k], p_r[k], left.load(k), right.load(k),
-                                 g.beta);
+    double pk = p[k], uk = 0.0;
+    const double s = newton_step(pk, uk, u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
+                                 right.load(k), g.beta);
     const bool active = status[k] == kIterating;
     p[k] = active ? pk : p[k];
+    u[k] = uk;  // meaningful once converged
     status[k] = active ? s : status[k];
   }
-  if (active_.size() < size_) active_.resize(rho_l_.size());
-  std::uint32_t* lanes = active_.data();
   long count = 0;
   for (long k = 0; k < n; ++k) {
     lanes[count] = static_cast<std::uint32_t>(k);
@@ -303,10 +349,11 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
 #pragma omp simd
     for (long a = 0; a < count; ++a) {
       const std::uint32_t k = lanes[a];
-      double pk = p[k];
-      status[k] = newton_step(pk, u_r[k] - u_l[k], p_l[k], p_r[k], left.load(k), right.load(k),
-                              g.beta);
+      double pk = p[k], uk = 0.0;
+      status[k] = newton_step(pk, uk, u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
+                              right.load(k), g.beta);
       p[k] = pk;
+      u[k] = uk;
     }
     long still = 0;
     for (long a = 0; a < count; ++a) {
@@ -316,14 +363,7 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
     }
     count = still;
   }
-  // 3. u* of the converged lanes (eq. 4.9).
-#pragma omp simd
-  for (long k = 0; k < n; ++k) {
-    const double velocity = star_velocity(p[k], u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
-                                          right.load(k), g.beta);
-    u[k] = status[k] == kConverged ? velocity : 0.0;
-  }
-  // 4. The rest (vacuum, no convergence) by the full solver, one at a time.
+  // 3. The rest (vacuum, no convergence) by the full solver, one at a time.
   for (long k = 0; k < n; ++k) {
     if (status[k] == kConverged) continue;
     const StarState s = exact_star_state({rho_l[k], u_l[k], 0.0, p_l[k]},
