@@ -179,3 +179,15 @@ TEST_CASE("study file errors name the file, the line and the key", "[study]") {
                              Catch::Contains("unknown key 'limitr' (did you mean 'limiter'?)"));
   }
 }
+
+// Every point of every shipped study must be a valid scene (`--list` builds them all): the
+// blast-1kt-cost study's hybrid points took the FVM scene's growing domain, which the hybrid
+// refuses, and the study stopped before its first point.
+TEST_CASE("every shipped study file and each of its points load", "[study]") {
+  for (const auto& entry : fs::directory_iterator(fs::path(BLAST_SOURCE_DIR) / "scenes" / "studies")) {
+    if (entry.path().extension() != ".toml") continue;
+    const BlastResult r = run_blast("study " + entry.path().string() + " --list");
+    INFO(entry.path().string() << ":\n" << r.output);
+    CHECK(r.exit_code == 0);
+  }
+}
