@@ -22,7 +22,12 @@ option(BLAST_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang onl
 # Hot loops are written to vectorise; -O3 and the CPU's vector width matter for them.
 # No fused multiply-adds: contraction would make the x and y sweeps round differently and break
 # the bit-for-bit x/y symmetry that the tests check.
-set(BLAST_OPT_FLAGS -O3 -ffp-contract=off)
+# -fno-trapping-math changes no result (we never enable floating-point traps) but lets GCC 12
+# if-convert a select next to floating-point work: without it the kernel's cut-off (and the
+# pair solver's branch-free selects) keep the neighbour loops scalar, `omp simd` or not
+# (bench_sph, 100k particles, one thread: the pilot density 0.35 -> 0.17 s, the summation
+# density 2.4x faster, HLLC steps 1.7x).
+set(BLAST_OPT_FLAGS -O3 -ffp-contract=off -fno-trapping-math)
 if(BLAST_NATIVE)
   list(APPEND BLAST_OPT_FLAGS -march=native)
 endif()

@@ -20,7 +20,12 @@ namespace blast::sph {
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
   // m in [1, 2) from the mantissa bits, then halved above sqrt(2) so that |s| stays small.
   double m = std::bit_cast<double>((bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);
-  double k = static_cast<double>(static_cast<std::int64_t>(bits >> 52) - 1023);
+  // The biased exponent (0 to 2047) as a double without an integer conversion, which AVX2 has
+  // not got for 64-bit lanes (it kept the pair solver's loops scalar): its bits placed in the
+  // mantissa of 2^52, then 2^52 subtracted.
+  constexpr double kTwo52 = 4503599627370496.0;
+  const double biased = std::bit_cast<double>((bits >> 52) | std::bit_cast<std::uint64_t>(kTwo52));
+  double k = (biased - kTwo52) - 1023.0;
   const bool high = m > kSqrt2;
   m = high ? 0.5 * m : m;
   k = high ? k + 1.0 : k;

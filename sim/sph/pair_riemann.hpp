@@ -16,13 +16,19 @@
 //      per problem, the gamma constants once per step.
 //   4. Most GSPH pairs are neighbours in smooth flow (94 % of sod-sph's), where PVRS is the guess
 //      and one Newton step meets the tolerance. So the guess's TRRS and TSRS (three powers, two
-//      roots) are computed only for the lanes that are not smooth, gathered into a list; and a
+//      roots) are computed only for the lanes that are not smooth, packed together; and a
 //      converged lane answers with the point it evaluated (its error is the step's size, below
 //      1e-12 relative) and the u* of the f_K values in hand, instead of evaluating f_K again at
 //      the step's result (riemann/exact.cpp returns that next iterate: the two answers differ
 //      by less than 1e-12 relative). Measured with callgrind on sod-sph (22 steps): the solver
 //      1.59e9 -> 1.18e9 instructions with the first, 0.86e9 with both; the whole run 3.99e9 ->
 //      3.25e9 (-19 %).
+//   5. Every loop over lanes is contiguous and vectorises (AVX2): the lanes of a subset (rough
+//      guesses, problems still iterating) are copied into packed arrays first, since a loop
+//      that stores through a list of lanes needs a scatter, which AVX2 lacks; the log's
+//      exponent becomes a double without a 64-bit integer conversion (fast_log.hpp), and
+//      newton_step returns its results rather than writing through references. bench_sph
+//      (exact, 100k, one thread): 75k -> 105k particle-updates/s.
 // The rare problems outside this path - data that generate vacuum (eq. 4.40), a vacuum state, an
 // iteration that does not converge or leaves the finite numbers - go to exact_star_state, which
 // handles them explicitly (vacuum fronts, bisection). The FVM keeps calling exact_star_state
@@ -159,11 +165,19 @@ struct SideConstants {
 /// iterate; converged (the step changed p by less than the tolerance, relative), p stays the
 /// point just evaluated, whose error the step measures, and u_star is its u* (eq. 4.9), from
 /// the values f_K(p) in hand: the evaluation a separate u* pass would repeat is saved.
-[[gnu::always_inline]] [[nodiscard]] inline double newton_step(double& p, double& u_star,
-                                                               double u_l, double u_r, double p_l,
-                                                               double p_r, const SideConstants& l,
-                                                               const SideConstants& r,
-                                                               double beta) {
+struct NewtonStep {
+  double pressure;  ///< the next iterate, or the point evaluated once converged
+  double velocity;  ///< u* at the point evaluated (meaningful once converged)
+  double status;    ///< kIterating, kConverged or kFullSolver
+};
+// Returned by value, not through reference arguments: `omp simd` gives a local whose address
+// is taken a per-lane array in memory, which GCC 12 then fails to vectorise.
+[[gnu::always_inline]] [[nodiscard]] inline NewtonStep newton_step(double p, double u_l,
+                                                                   double u_r, double p_l,
+                                                                   double p_r,
+                                                                   const SideConstants& l,
+                                                                   const SideConstants& r,
+                                                                   double beta) {
   double value_l, derivative_l, value_r, derivative_r;
   side_function(p, p_l, l, beta, value_l, derivative_l);
   side_function(p, p_r, r, beta, value_r, derivative_r);
@@ -172,9 +186,8 @@ struct SideConstants {
   next = next <= 0.0 ? 0.5 * p : next;
   const double relative_change = 2.0 * std::abs(next - p) / (next + p);
   const bool converged = finite & (relative_change < kRelativeTolerance);
-  u_star = 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l);
-  p = finite & !converged ? next : p;
-  return !finite ? kFullSolver : converged ? kConverged : kIterating;
+  return {finite & !converged ? next : p, 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l),
+          !finite ? kFullSolver : converged ? kConverged : kIterating};
 }
 
 /// No vacuum state and no vacuum generated (eq. 4.40): the Newton path applies.
@@ -202,10 +215,10 @@ struct SideConstants {
   }
   double p = initial_guess(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, g);
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    double u_star = 0.0;
-    const double status = newton_step(p, u_star, u_l, u_r, p_l, p_r, l, r, g.beta);
-    if (status == kConverged) return {p, u_star};
-    if (status == kFullSolver) break;
+    const NewtonStep step = newton_step(p, u_l, u_r, p_l, p_r, l, r, g.beta);
+    if (step.status == kConverged) return {step.pressure, step.velocity};
+    if (step.status == kFullSolver) break;
+    p = step.pressure;
   }
   return exact_star_state(left, right, g.gamma);
 }
@@ -279,7 +292,25 @@ class PairRiemannBatch {
   };
   SideArrays left_, right_;              // the problems' side constants
   std::vector<double> p_, u_, status_;  // the answers
-  std::vector<std::uint32_t> active_;    // the lanes still iterating (solve()'s work list)
+  /// A subset of the problems (the rough guesses, the lanes still iterating) copied into
+  /// contiguous arrays: AVX2 has no scatter, so a loop that stores through a list of lanes
+  /// stays scalar, while one over packed lanes vectorises.
+  struct Packed {
+    std::vector<std::uint32_t> lane;  ///< the problem each packed slot holds
+    std::vector<double> p, u_l, u_r, p_l, p_r, u, status;
+    SideArrays left, right;
+    void resize(std::size_t n) {
+      lane.resize(n);
+      for (auto* a : {&p, &u_l, &u_r, &p_l, &p_r, &u, &status}) a->resize(n);
+      left.resize(n);
+      right.resize(n);
+    }
+  };
+  Packed packed_;
+  /// Copies problem k (with its current pressure) into packed slot a.
+  void pack(long a, long k);
+  /// Moves packed slot from to slot to (to <= from).
+  void repack(long to, long from);
 };
 
 inline void PairRiemannBatch::grow() {
@@ -289,10 +320,34 @@ inline void PairRiemannBatch::grow() {
   }
   left_.resize(n);
   right_.resize(n);
+  packed_.resize(n);
 }
 
-inline void PairRiemannBatch::solve(const GammaConstants& g) {
+inline void PairRiemannBatch::pack(long a, long k) {
+  Packed& q = packed_;
+  const SidePointers left(left_), right(right_), packed_left(q.left), packed_right(q.right);
+  q.lane[a] = static_cast<std::uint32_t>(k);
+  q.p[a] = p_[k], q.u_l[a] = u_l_[k], q.u_r[a] = u_r_[k], q.p_l[a] = p_l_[k], q.p_r[a] = p_r_[k];
+  packed_left.store(a, left.load(k));
+  packed_right.store(a, right.load(k));
+}
+
+inline void PairRiemannBatch::repack(long to, long from) {
+  Packed& q = packed_;
+  const SidePointers left(q.left), right(q.right);
+  q.lane[to] = q.lane[from];
+  q.p[to] = q.p[from], q.u_l[to] = q.u_l[from], q.u_r[to] = q.u_r[from];
+  q.p_l[to] = q.p_l[from], q.p_r[to] = q.p_r[from];
+  left.store(to, left.load(from));
+  right.store(to, right.load(from));
+}
+
+inline void PairRiemannBatch::solve(const GammaConstants& gas) {
   using namespace pair_riemann_detail;
+  // A local copy: loads through the reference inside the SIMD loops (which store doubles) are
+  // not loop invariant to GCC, and those loops stayed scalar.
+  const GammaConstants g = gas;
+  const double beta = g.beta;
   const long n = static_cast<long>(size_);
   const double *rho_l = rho_l_.data(), *u_l = u_l_.data(), *p_l = p_l_.data();
   const double *rho_r = rho_r_.data(), *u_r = u_r_.data(), *p_r = p_r_.data();
@@ -301,8 +356,6 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
   // 1. Side constants, the vacuum test and the initial guess: PVRS for every problem, then
   //    TRRS / TSRS for the few that are not smooth (most GSPH pairs are neighbours in a smooth
   //    flow: 94 % in sod-sph), gathered into a list as the iterations below do.
-  if (active_.size() < size_) active_.resize(rho_l_.size());
-  std::uint32_t* lanes = active_.data();
   double* smooth = u_.data();  // u* is written only at step 3: scratch until then
 #pragma omp simd
   for (long k = 0; k < n; ++k) {
@@ -315,51 +368,56 @@ inline void PairRiemannBatch::solve(const GammaConstants& g) {
     p[k] = pvrs_guess(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, is_smooth);
     smooth[k] = is_smooth ? 1.0 : 0.0;
   }
+  Packed& q = packed_;
   long rough = 0;
   for (long k = 0; k < n; ++k) {
-    lanes[rough] = static_cast<std::uint32_t>(k);
-    rough += smooth[k] == 0.0;
+    if (smooth[k] == 0.0) pack(rough++, k);
   }
+  {
+    const SidePointers packed_left(q.left), packed_right(q.right);
 #pragma omp simd
-  for (long a = 0; a < rough; ++a) {
-    const std::uint32_t k = lanes[a];
-    p[k] = rough_guess(u_l[k], p_l[k], u_r[k], p_r[k], p[k], left.load(k), right.load(k), g);
+    for (long a = 0; a < rough; ++a) {
+      q.p[a] = rough_guess(q.u_l[a], q.p_l[a], q.u_r[a], q.p_r[a], q.p[a], packed_left.load(a),
+                           packed_right.load(a), g);
+    }
   }
+  for (long a = 0; a < rough; ++a) p[q.lane[a]] = q.p[a];
   // 2. Newton iterations until every lane has converged or left for the full solver. The first
-  //    runs over every lane; the later ones only over the lanes still iterating, gathered into
-  //    a list (most problems converge in a few steps, a few take more: iterating every lane
-  //    until the slowest is done spent most of the solver's time on finished lanes).
+  //    runs over every lane; the later ones only over the lanes still iterating, packed
+  //    (most problems converge in a few steps, a few take more: iterating every lane until the
+  //    slowest is done spent most of the solver's time on finished lanes).
 #pragma omp simd
   for (long k = 0; k < n; ++k) {
-    double pk = p[k], uk = 0.0;
-    const double s = newton_step(pk, uk, u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
-                                 right.load(k), g.beta);
+    const NewtonStep s =
+        newton_step(p[k], u_l[k], u_r[k], p_l[k], p_r[k], left.load(k), right.load(k), beta);
     const bool active = status[k] == kIterating;
-    p[k] = active ? pk : p[k];
-    u[k] = uk;  // meaningful once converged
-    status[k] = active ? s : status[k];
+    p[k] = active ? s.pressure : p[k];
+    u[k] = s.velocity;  // meaningful once converged
+    status[k] = active ? s.status : status[k];
   }
   long count = 0;
   for (long k = 0; k < n; ++k) {
-    lanes[count] = static_cast<std::uint32_t>(k);
-    count += status[k] == kIterating;
+    if (status[k] == kIterating) pack(count++, k);
   }
   for (int iteration = 1; iteration < kMaxNewtonIterations && count > 0; ++iteration) {
     // Each lane does exactly the operations of the full loop above: the same bits.
+    const SidePointers packed_left(q.left), packed_right(q.right);
 #pragma omp simd
     for (long a = 0; a < count; ++a) {
-      const std::uint32_t k = lanes[a];
-      double pk = p[k], uk = 0.0;
-      status[k] = newton_step(pk, uk, u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
-                              right.load(k), g.beta);
-      p[k] = pk;
-      u[k] = uk;
+      const NewtonStep s = newton_step(q.p[a], q.u_l[a], q.u_r[a], q.p_l[a], q.p_r[a],
+                                       packed_left.load(a), packed_right.load(a), beta);
+      q.status[a] = s.status;
+      q.p[a] = s.pressure;
+      q.u[a] = s.velocity;
     }
     long still = 0;
     for (long a = 0; a < count; ++a) {
-      const std::uint32_t k = lanes[a];
-      lanes[still] = k;
-      still += status[k] == kIterating;
+      if (q.status[a] == kIterating) {
+        repack(still++, a);
+        continue;
+      }
+      const std::uint32_t k = q.lane[a];
+      p[k] = q.p[a], u[k] = q.u[a], status[k] = q.status[a];
     }
     count = still;
   }
