@@ -1,7 +1,7 @@
 // The exact star states of the GSPH pairs' Riemann problems, solved many at a time: the same
 // method as riemann/exact.cpp (Toro, 3rd ed., ch. 4: Newton-Raphson on f(p) = f_L + f_R + du,
-// eqs. 4.5-4.9 and 4.37, from the adaptive guess of sec. 9.5.1, with the same stopping rule,
-// relative change below 1e-12), with the same answer to about 1e-12, but far cheaper:
+// eqs. 4.5-4.9 and 4.37, from the adaptive guess of sec. 9.5.1), with the same answer to about
+// 1e-12, but far cheaper:
 //   1. One Newton iteration is a dependent chain (a power, three divisions) of a few hundred
 //      cycles: solved one after another, the problems of a particle's pairs leave the core idle.
 //      A batch holds the problems of many pairs as a struct of arrays and iterates all of them
@@ -16,14 +16,15 @@
 //      per problem, the gamma constants once per step.
 //   4. Most GSPH pairs are neighbours in smooth flow (94 % of sod-sph's), where PVRS is the guess
 //      and one Newton step meets the tolerance. So the guess's TRRS and TSRS (three powers, two
-//      roots) are computed only for the lanes that are not smooth, packed together; and a
-//      converged lane answers with the point it evaluated (its error is the step's size, below
-//      1e-12 relative) and the u* of the f_K values in hand, instead of evaluating f_K again at
-//      the step's result (riemann/exact.cpp returns that next iterate: the two answers differ
-//      by less than 1e-12 relative). Measured with callgrind on sod-sph (22 steps): the solver
-//      1.59e9 -> 1.18e9 instructions with the first, 0.86e9 with both; the whole run 3.99e9 ->
-//      3.25e9 (-19 %).
-//   5. Every loop over lanes is contiguous and vectorises (AVX2): the lanes of a subset (rough
+//      roots) are computed only for the lanes that are not smooth, packed together. Measured
+//      with callgrind on sod-sph (22 steps): the solver 1.59e9 -> 1.18e9 instructions.
+//   5. The stopping rule uses the quadratic convergence: riemann/exact.cpp stops once a step
+//      changes p by less than 1e-12 (relative), which costs one more evaluation of f than
+//      needed; here a step below 1e-6 is the last (the next iterate's error is about its
+//      square), and u* (eq. 4.9) comes from the f_K and f_K' in hand, carried to that iterate
+//      linearly (newton_step). The answers stay within 1e-12 of exact.cpp's (a test checks 2e-12;
+//      measured 7.6e-13), and a step of bench_sph costs 10 % less.
+//   6. Every loop over lanes is contiguous and vectorises (AVX2): the lanes of a subset (rough
 //      guesses, problems still iterating) are copied into packed arrays first, since a loop
 //      that stores through a list of lanes needs a scatter, which AVX2 lacks; the log's
 //      exponent becomes a double without a 64-bit integer conversion (fast_log.hpp), and
@@ -72,6 +73,8 @@ struct GammaConstants {
 namespace pair_riemann_detail {
 
 inline constexpr double kRelativeTolerance = 1e-12;  // as riemann/exact.cpp
+/// A Newton step below this (relative) leaves an error about its square: see newton_step.
+inline constexpr double kConvergedStep = 1e-6;
 inline constexpr int kMaxNewtonIterations = 100;
 /// Lane status: still iterating, converged, or handed to exact_star_state.
 inline constexpr double kIterating = 0.0, kConverged = 1.0, kFullSolver = 2.0;
@@ -161,13 +164,17 @@ struct SideConstants {
   return smooth ? pvrs : rough_guess(u_l, p_l, u_r, p_r, pvrs, l, r, g);
 }
 
-/// One Newton step on lane data, from p: returns the new status. Iterating, p becomes the next
-/// iterate; converged (the step changed p by less than the tolerance, relative), p stays the
-/// point just evaluated, whose error the step measures, and u_star is its u* (eq. 4.9), from
-/// the values f_K(p) in hand: the evaluation a separate u* pass would repeat is saved.
+/// One Newton step on lane data, from p: returns the next iterate and the new status.
+/// Converged when the step is below kConvergedStep relative: the iteration converges
+/// quadratically (f is monotone and concave; |f'' / 2 f'| p is below about 1 on both branches),
+/// so the error of the next iterate is about the square of the step, below
+/// kRelativeTolerance, and it is the answer; its u* (eq. 4.9) is the u* of the point evaluated,
+/// from the values f_K(p) in hand, carried to the next iterate by the derivatives in hand, with
+/// an error of the same order. The evaluation that a stop on a step below kRelativeTolerance
+/// (riemann/exact.cpp) and a separate u* pass would add is saved.
 struct NewtonStep {
-  double pressure;  ///< the next iterate, or the point evaluated once converged
-  double velocity;  ///< u* at the point evaluated (meaningful once converged)
+  double pressure;  ///< the next iterate (the answer once converged)
+  double velocity;  ///< u* at the next iterate (meaningful once converged)
   double status;    ///< kIterating, kConverged or kFullSolver
 };
 // Returned by value, not through reference arguments: `omp simd` gives a local whose address
@@ -185,9 +192,10 @@ struct NewtonStep {
   const bool finite = std::abs(next) <= std::numeric_limits<double>::max();  // false for NaN
   next = next <= 0.0 ? 0.5 * p : next;
   const double relative_change = 2.0 * std::abs(next - p) / (next + p);
-  const bool converged = finite & (relative_change < kRelativeTolerance);
-  return {finite & !converged ? next : p, 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l),
-          !finite ? kFullSolver : converged ? kConverged : kIterating};
+  const bool converged = finite & (relative_change < kConvergedStep);
+  const double u_evaluated = 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l);
+  const double u_next = u_evaluated + 0.5 * (derivative_r - derivative_l) * (next - p);
+  return {finite ? next : p, u_next, !finite ? kFullSolver : converged ? kConverged : kIterating};
 }
 
 /// No vacuum state and no vacuum generated (eq. 4.40): the Newton path applies.

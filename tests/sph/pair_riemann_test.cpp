@@ -65,13 +65,15 @@ TEST_CASE("the pair solver's star states are the exact solver's to its tolerance
         continue;
       }
       ++compared;
-      // Both stop on a relative change below 1e-12 of a quadratically converging iteration:
-      // they agree far below that, except for the conditioning of the evaluation itself.
-      REQUIRE(std::abs(fast.pressure - exact.pressure) <= 1e-11 * exact.pressure);
+      // exact.cpp stops on a relative change below 1e-12, the pair solver one step after a
+      // change below 1e-6, of a quadratically converging iteration: each is within about 1e-12
+      // of the root (measured: at most 7.6e-13 apart in p, 6.2e-14 in u* relative to the
+      // speeds; 1.0e-12 and 4.1e-13 when both stopped on 1e-12).
+      REQUIRE(std::abs(fast.pressure - exact.pressure) <= 2e-12 * exact.pressure);
       const double speed = std::abs(p.left.normal_velocity) + std::abs(p.right.normal_velocity) +
                            std::sqrt(gamma * p.left.pressure / p.left.density) +
                            std::sqrt(gamma * p.right.pressure / p.right.density);
-      REQUIRE(std::abs(fast.velocity - exact.velocity) <= 1e-11 * speed);
+      REQUIRE(std::abs(fast.velocity - exact.velocity) <= 2e-12 * speed);
     }
     CHECK(compared > 3500);
   }
