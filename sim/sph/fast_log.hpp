@@ -31,18 +31,14 @@ namespace blast::sph {
   k = high ? k + 1.0 : k;
   const double s = (m - 1.0) / (m + 1.0);
   const double s2 = s * s;
-  double q = 1.0 / 25.0;
-  q = q * s2 + 1.0 / 23.0;
-  q = q * s2 + 1.0 / 21.0;
-  q = q * s2 + 1.0 / 19.0;
-  q = q * s2 + 1.0 / 17.0;
-  q = q * s2 + 1.0 / 15.0;
-  q = q * s2 + 1.0 / 13.0;
-  q = q * s2 + 1.0 / 11.0;
-  q = q * s2 + 1.0 / 9.0;
-  q = q * s2 + 1.0 / 7.0;
-  q = q * s2 + 1.0 / 5.0;
-  q = q * s2 + 1.0 / 3.0;
+  // q = sum_{i=0}^{11} s^(2i) / (2i + 3) by Estrin's scheme in t = s^2 (pairs, then pairs in
+  // t^2, t^4): five dependent steps instead of Horner's twelve, for the latency-bound Newton
+  // loop of the pair solver; q's rounding is scaled by s^3 < 0.005 below, so it costs no ulp.
+  const double t = s2, t2 = t * t, t4 = t2 * t2;
+  const double q0 = 1.0 / 3.0 + t * (1.0 / 5.0), q1 = 1.0 / 7.0 + t * (1.0 / 9.0);
+  const double q2 = 1.0 / 11.0 + t * (1.0 / 13.0), q3 = 1.0 / 15.0 + t * (1.0 / 17.0);
+  const double q4 = 1.0 / 19.0 + t * (1.0 / 21.0), q5 = 1.0 / 23.0 + t * (1.0 / 25.0);
+  const double q = (q0 + t2 * q1) + t4 * (q2 + t2 * q3) + (t4 * t4) * (q4 + t2 * q5);
   // 2 s + 2 s^3 q: the leading term carries only the rounding of s.
   const double log_m = 2.0 * s + 2.0 * s * s2 * q;
   return k * kLn2High + (k * kLn2Low + log_m);
