@@ -14,17 +14,27 @@
 namespace blast::sph {
 namespace {
 
-/// Calls found(k) for each point within support * hi of (xi, yi), k its index in cell order.
-template <class Found>
-void gather(const CellList& cells, double xi, double yi, double hi, double support, Found&& found) {
+/// Appends to `out` the points (their indices, not their cell-order positions) within
+/// support * hi of (xi, yi), except `self`. Branch-free: every candidate of a range is written
+/// and the count advances only for those inside (a quarter of the candidates are not, at random,
+/// and the branch of an `if (inside) push_back` mispredicted that often).
+void gather(const CellList& cells, double xi, double yi, double hi, double support,
+            std::uint32_t self, std::vector<std::uint32_t>& out) {
   const double reach = support * hi, reach2 = reach * reach;
   const double* sx = cells.sorted_x().data();
   const double* sy = cells.sorted_y().data();
+  const std::uint32_t* order = cells.order().data();
   cells.for_each_range_in_disc(xi, yi, reach, [&](std::uint32_t begin, std::uint32_t end) {
+    std::size_t size = out.size();
+    out.resize(size + (end - begin));
+    std::uint32_t* write = out.data();
     for (std::uint32_t k = begin; k < end; ++k) {
       const double dx = sx[k] - xi, dy = sy[k] - yi;
-      if (dx * dx + dy * dy < reach2) found(k);
+      const std::uint32_t point = order[k];
+      write[size] = point;
+      size += static_cast<std::size_t>((dx * dx + dy * dy < reach2) & (point != self));
     }
+    out.resize(size);
   });
 }
 
@@ -33,7 +43,6 @@ void gather(const CellList& cells, double xi, double yi, double hi, double suppo
 void build_neighbour_list(const CellList& cells, const double* x, const double* y, const double* h,
                           std::size_t owners, double support, NeighbourList& list,
                           NeighbourScratch& scratch) {
-  const std::vector<std::uint32_t>& order = cells.order();
   const long points = static_cast<long>(cells.size());
   const long count = static_cast<long>(owners);
 
@@ -54,9 +63,7 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
     for (long a = 0; a < points; ++a) {
       first = std::min(first, a), last = a + 1;
       const std::size_t before = mine.size();
-      gather(cells, x[a], y[a], h[a], support, [&](std::uint32_t k) {
-        if (order[k] != static_cast<std::uint32_t>(a)) mine.push_back(order[k]);
-      });
+      gather(cells, x[a], y[a], h[a], support, static_cast<std::uint32_t>(a), mine);
       own.offset[static_cast<std::size_t>(a) + 1] =
           static_cast<std::uint32_t>(mine.size() - before);
     }
