@@ -3,6 +3,10 @@
 // the end of what is known.
 #pragma once
 
+#include <array>
+
+#include "scene/scene.hpp"
+
 namespace blast::hybrid {
 
 struct GridSides {
@@ -20,5 +24,13 @@ struct GridSides {
     return !periodic && !reflect;
   }
 };
+
+/// The sides of a simulated domain's boundary (simulated_domain(): a quadrant's inner sides
+/// are mirrors).
+[[nodiscard]] inline GridSides grid_sides(const std::array<BoundaryKind, 4>& boundary) {
+  return {boundary[0] == BoundaryKind::periodic, boundary[2] == BoundaryKind::periodic,
+          boundary[0] == BoundaryKind::reflect,  boundary[1] == BoundaryKind::reflect,
+          boundary[2] == BoundaryKind::reflect,  boundary[3] == BoundaryKind::reflect};
+}
 
 }  // namespace blast::hybrid

@@ -100,12 +100,7 @@ HybridSimulation::HybridSimulation(const Scene& scene)
       params_(scene.hybrid),
       criteria_(flag_criteria(scene)),
       spacing_(scene.domain.cell_size / scene.hybrid.beta),
-      sides_{scene.domain.boundary[0] == BoundaryKind::periodic,
-             scene.domain.boundary[2] == BoundaryKind::periodic,
-             scene.domain.boundary[0] == BoundaryKind::reflect,
-             scene.domain.boundary[1] == BoundaryKind::reflect,
-             scene.domain.boundary[2] == BoundaryKind::reflect,
-             scene.domain.boundary[3] == BoundaryKind::reflect} {
+      sides_(hybrid::grid_sides(simulated_domain(scene.domain).boundary)) {
   set_initial_conditions(scene, fvm_.geometry(), fvm_.conserved());
   fvm_.update_primitives();
   // The SPH region of the initial state, filled with particles that carry the scene's own

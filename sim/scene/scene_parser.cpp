@@ -164,13 +164,6 @@ Domain read_domain(Context& ctx, Method method) {
                         std::string(boundary_name(d.boundary[high])) + " (high)");
   }
   d.symmetry = in.string("symmetry") == "quadrant" ? DomainSymmetry::quadrant : DomainSymmetry::none;
-  if (d.symmetry == DomainSymmetry::quadrant && method == Method::hybrid) {
-    // hybrid/grid_transfer deposits a particle's share across a wall into the wall cell with
-    // its own normal velocity, where the mirror particle would bring the opposite one: measured
-    // 4.4e-3 off the full domain in density after 5 steps of scenes/seed-blast.toml.
-    in.problem("symmetry", "symmetry = \"quadrant\" is not available for method \"hybrid\" (its "
-                           "particle deposit does not mirror at reflecting walls yet)");
-  }
   if (d.symmetry == DomainSymmetry::quadrant) ok = check_quadrant_domain(in, d, ok) && ok;
   ctx.domain_ok = ok;
   return d;

@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
 #include "domain/symmetry.hpp"
+#include "hybrid/hybrid_simulation.hpp"
 #include "run/fvm_simulation.hpp"
 #include "run/run_loop.hpp"
 #include "scene/scene_error.hpp"
@@ -188,22 +190,45 @@ TEST_CASE("symmetry = \"quadrant\": a problem that is not mirror-symmetric is an
              Catch::Contains("q.toml:17: [region.0] velocity_x = 1 must be 0 with [domain] symmetry"));
 }
 
-TEST_CASE("hybrid quadrant: refused until the deposit mirrors at reflecting walls",
+TEST_CASE("hybrid quadrant: the grid of the quadrant follows the full domain's",
           "[domain][hybrid]") {
-  // Measured on scenes/seed-blast.toml (5 coarse steps): the quadrant's grid differed from the
-  // full domain's by 4.4e-3 in density (peak 2.3), while the full run is mirror-symmetric to
-  // 1.8e-10. hybrid/grid_transfer's deposit clamps the bilinear share of a particle next to a
-  // wall into the wall cell, with the particle's own normal velocity; the full domain's mirror
-  // particle brings the opposite one. Until it mirrors, the parser says no.
+  // scenes/seed-blast.toml (50 x 50 coarse cells, particles at 0.01, p = 1000 in r < 0.1),
+  // five FVM steps with their SPH sub-steps, on the full domain and on its quadrant.
   std::ifstream file(std::string(BLAST_SOURCE_DIR) + "/scenes/seed-blast.toml");
   std::stringstream text;
   text << file.rdbuf();
-  try {
-    (void)parse_scene(text.str(), "seed-blast.toml", {"domain.symmetry=\"quadrant\""});
-    FAIL("no error");
-  } catch (const SceneError& e) {
-    CHECK_THAT(std::string(e.what()),
-               Catch::Contains("--set domain.symmetry=\"quadrant\": [domain] symmetry = "
-                               "\"quadrant\" is not available for method \"hybrid\""));
+  const std::vector<std::string> five_steps{"time.end=5e-3"};
+  std::vector<std::string> quadrant_steps = five_steps;
+  quadrant_steps.push_back("domain.symmetry=\"quadrant\"");
+  const Scene full_scene = parse_scene(text.str(), "seed-blast.toml", five_steps);
+  const Scene quadrant_scene = parse_scene(text.str(), "seed-blast.toml", quadrant_steps);
+  HybridSimulation full(full_scene), quadrant(quadrant_scene);
+  REQUIRE(run_simulation(full_scene, full, {}).steps == 5);
+  REQUIRE(run_simulation(quadrant_scene, quadrant, {}).steps == 5);
+  const GridView a = *full.grid(), b = *quadrant.grid();
+  const GridGeometry& f = *a.geometry;
+  const GridGeometry& q = *b.geometry;
+  REQUIRE(q.nx * 2 == f.nx);
+  REQUIRE(q.ny * 2 == f.ny);
+  double worst = 0.0, peak = 0.0;
+  for (auto [fa, fb] :
+       {std::pair{&a.conserved->density, &b.conserved->density},
+        std::pair{&a.conserved->momentum_x, &b.conserved->momentum_x},
+        std::pair{&a.conserved->momentum_y, &b.conserved->momentum_y},
+        std::pair{&a.conserved->energy, &b.conserved->energy}}) {
+    double scale = 0.0, diff = 0.0;
+    for (int j = 0; j < q.ny; ++j) {
+      for (int i = 0; i < q.nx; ++i) {
+        const double full_value = (*fa)[f.index(i + q.nx, j + q.ny)];
+        scale = std::max(scale, std::abs(full_value));
+        diff = std::max(diff, std::abs((*fb)[q.index(i, j)] - full_value));
+      }
+    }
+    worst = std::max(worst, diff / scale);
+    if (fa == &a.conserved->density) peak = scale;
   }
+  std::cout << "hybrid quadrant of seed-blast after 5 steps: largest difference " << worst
+            << " (relative to each field's largest value), peak density " << peak << "\n";
+  CHECK(peak > 1.5);  // the shell has formed
+  CHECK(worst < 1e-9);
 }
