@@ -87,7 +87,20 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
   for (const Tick& t : y_ticks) {
     image.fill({plot.x, static_cast<int>(std::floor(py(t.value))), plot.width, 1}, k_grid);
   }
-  // Series, in order (later ones on top).
+  // Series, in order (later ones on top). `drawn` keeps where ink went (points, and samples
+  // along the lines) for the legend's placement.
+  std::vector<Point> drawn;
+  auto sample_line = [&](const std::vector<Point>& line) {
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      drawn.push_back(line[k]);
+      if (k == 0) continue;
+      for (int t = 1; t < 16; ++t) {
+        const double f = t / 16.0;
+        drawn.push_back({line[k - 1].x + f * (line[k].x - line[k - 1].x),
+                         line[k - 1].y + f * (line[k].y - line[k - 1].y)});
+      }
+    }
+  };
   for (const auto& s : r.series) {
     if (s.style == SeriesStyle::vertical_marks) {
       for (double x : s.x) {
@@ -99,6 +112,7 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
     std::vector<Point> points;
     auto flush = [&] {
       if (s.style != SeriesStyle::dots) draw_polyline(image, points, s.width, s.colour, plot);
+      sample_line(points);
       points.clear();
     };
     for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
@@ -110,6 +124,7 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
       const Point p{px(s.x[k]), py(v)};
       if (s.style == SeriesStyle::dots) {
         draw_disc(image, p, 0.5 * s.width, s.colour, plot);
+        drawn.push_back(p);
       } else if (s.style == SeriesStyle::steps) {
         const double before = k > 0 ? px(0.5 * (s.x[k - 1] + s.x[k])) : p.x;
         const double after = k + 1 < s.x.size() ? px(0.5 * (s.x[k] + s.x[k + 1])) : p.x;
@@ -145,7 +160,7 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
   draw_text(image, font, fit_text(font, r.title, r.width - plot.x - pad), plot.x,
             pad + font.ascender(), k_ink);
 
-  // Legend, top right inside the plot.
+  // Legend, in a corner inside the plot.
   std::vector<const PlotSeries*> shown;
   int widest = 0;
   for (const auto& s : r.series) {
@@ -158,10 +173,29 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
     const int row = font.line_height() + 2;
     const int width = pad + sample + pad + widest + pad;
     const int height = pad + static_cast<int>(shown.size()) * row;
-    const PixelRect box =
-        r.legend == LegendCorner::top_right
-            ? PixelRect{plot.x + plot.width - width - pad, plot.y + pad, width, height}
-            : PixelRect{plot.x + pad, plot.y + plot.height - height - pad, width, height};
+    auto corner_box = [&](LegendCorner corner) {
+      const bool right_side =
+          corner == LegendCorner::top_right || corner == LegendCorner::bottom_right;
+      const bool top_side = corner == LegendCorner::top_right || corner == LegendCorner::top_left;
+      return PixelRect{right_side ? plot.x + plot.width - width - pad : plot.x + pad,
+                       top_side ? plot.y + pad : plot.y + plot.height - height - pad, width,
+                       height};
+    };
+    LegendCorner corner = r.legend;
+    if (corner == LegendCorner::best) {
+      std::size_t fewest = drawn.size() + 1;
+      for (LegendCorner c : {LegendCorner::top_right, LegendCorner::top_left,
+                             LegendCorner::bottom_left, LegendCorner::bottom_right}) {
+        const PixelRect b = corner_box(c);
+        const auto covered = static_cast<std::size_t>(
+            std::count_if(drawn.begin(), drawn.end(), [&](const Point& q) {
+              return q.x >= b.x - pad && q.x <= b.x + b.width + pad && q.y >= b.y - pad &&
+                     q.y <= b.y + b.height + pad;
+            }));
+        if (covered < fewest) fewest = covered, corner = c;
+      }
+    }
+    const PixelRect box = corner_box(corner);
     image.fill(box, k_paper);
     image.fill({box.x, box.y, box.width, 1}, k_grid);
     image.fill({box.x, box.y + box.height, box.width, 1}, k_grid);

@@ -23,7 +23,9 @@ struct PlotSeries {
   std::vector<double> x, y;  ///< vertical marks use x only
 };
 
-enum class LegendCorner { top_right, bottom_left };
+/// A corner inside the plot for the legend; `best` takes the corner whose box covers the fewest
+/// drawn points and line samples (ties in the order listed).
+enum class LegendCorner { top_right, top_left, bottom_left, bottom_right, best };
 
 struct PlotRequest {
   int width = 800, height = 500;

@@ -39,7 +39,7 @@ void write_study_plot(const std::filesystem::path& path, const Study& study,
   request.width = 900;
   request.height = 600;
   request.log_x = request.log_y = true;
-  request.legend = render::LegendCorner::bottom_left;
+  request.legend = render::LegendCorner::best;
   request.title = "study " + study.name + ": " + std::string(study_error_name(study.error)) +
                   " against " + (study.plot_cpu_time ? "CPU" : "wall") + " time";
   request.x_label = std::string(study.plot_cpu_time ? "CPU" : "wall") +
