@@ -11,7 +11,7 @@ target_sources(blast_sim PRIVATE
   lattice_growth.cpp
   mass_splitting.cpp
   neighbour_list.cpp
-  outflow_layer.cpp
+  outflow_buffer.cpp
   particle_probes.cpp
   particles.cpp
   sph_params.cpp

@@ -11,7 +11,7 @@
 #include "sph/density.hpp"
 #include "sph/gradients.hpp"
 #include "sph/kernels.hpp"
-#include "sph/outflow_layer.hpp"
+#include "sph/outflow_buffer.hpp"
 
 namespace blast::sph {
 namespace {
@@ -116,7 +116,7 @@ void GsphSolver::integrate(double dt) {
     if (p.region[i] == kFrozen) {
       // The hybrid's boundary layer moves with its (frozen) FVM velocity, so that it follows
       // the active particles it supports instead of opening a gap upstream of them; an outflow
-      // buffer moves out with the gas it holds (outflow_layer.hpp).
+      // buffer moves out with the gas it holds (outflow_buffer.hpp).
       if (coupled_ || (buffers && moves_out(box_, p.x[i], p.y[i], p.vx[i], p.vy[i]))) {
         p.x[i] += dt * p.vx[i], p.y[i] += dt * p.vy[i];
       }
@@ -169,7 +169,7 @@ void GsphSolver::apply_walls() {
       if (wrap(axis, c)) continue;
       // A particle that overshot a reflecting wall is reflected back (the ghosts' pressure
       // keeps this rare); an active one that crossed an outflow side has left the domain: it
-      // joins the outflow buffer (outflow_layer.hpp) or, without one, is removed. (Frozen
+      // joins the outflow buffer (outflow_buffer.hpp) or, without one, is removed. (Frozen
       // particles beyond an outflow side are supports laid there: the stand-alone lattice's
       // frozen rows and buffer, the hybrid's ring beyond the side.)
       const bool frozen = p.region[i] == kFrozen;

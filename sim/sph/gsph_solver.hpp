@@ -12,7 +12,7 @@
 //   4. walls: periodic wrap, reflection at reflecting walls, removal of active particles that
 //      left through an outflow side; with [sph] outflow = "zero-gradient" (the default) it
 //      joins the buffer beyond the side instead, which takes the state of the gas just inside
-//      (outflow_layer.hpp);
+//      (outflow_buffer.hpp);
 //   5. spatial sort of the real particles (cell order, for cache locality; ids stay with them);
 //   6. ghosts; pilot number density n~ with 2h and h = eta n~^(-1/2) (the pilot density
 //      rho~ = m n~); ghosts again, as wide as the new h needs; neighbour lists; summation
@@ -88,7 +88,7 @@ class GsphSolver {
   [[nodiscard]] double kernel_support() const;
   /// The coupling (the hybrid) owns the frozen particles: they move with their own (frozen)
   /// velocity during steps, and the layers beyond outflow sides are the coupling's to lay (no
-  /// zero-gradient refresh, sph/outflow_layer.hpp). Off by default (stand-alone SPH).
+  /// zero-gradient refresh, sph/outflow_buffer.hpp). Off by default (stand-alone SPH).
   void set_coupled(bool coupled) { coupled_ = coupled; }
 
  private:

@@ -34,7 +34,7 @@ enum class SphInterpolation {
   linear = 1,  ///< 1/rho linear between the pair: V^2 = h^2 C^2 / 4 + D^2 (the paper's)
 };
 
-/// What lies beyond an outflow side (sph/outflow_layer.hpp).
+/// What lies beyond an outflow side (sph/outflow_buffer.hpp).
 enum class SphOutflow {
   zero_gradient,  ///< a buffer with the state of the gas leaving next to it, drifting out
   frozen,         ///< frozen particles with the initial state (the paper's; a wall to a shock)

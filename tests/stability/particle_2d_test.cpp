@@ -302,7 +302,7 @@ TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region wi
 }
 
 // Fails, by less: measured at t = 0.5 (0.1 after the shock reached x = 1), in 0.9 < x < 1, with
-// the zero-gradient outflow buffer (sph/outflow_layer.hpp, the default): density 3.8 %, pressure
+// the zero-gradient outflow buffer (sph/outflow_buffer.hpp, the default): density 3.8 %, pressure
 // 5.3 % and velocity 5.1 % off the post-shock state. The rest is the buffer's start: the lattice
 // rows beyond the side, laid at the pre-shock spacing, take the shocked state and drift out,
 // and while they go the particles next to them count fewer neighbours (a reflected rarefaction,

@@ -1,5 +1,5 @@
-// See outflow_layer.hpp.
-#include "sph/outflow_layer.hpp"
+// See outflow_buffer.hpp.
+#include "sph/outflow_buffer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// The stand-alone SPH's zero-gradient outflow buffer (sph/outflow_layer.hpp): the buffer takes
+// The stand-alone SPH's zero-gradient outflow buffer (sph/outflow_buffer.hpp): the buffer takes
 // the state of the gas leaving next to it, bin by bin, and nothing else; a uniform flow leaves
 // through it undisturbed (and through the paper's frozen particles it does not).
 #include <catch2/catch.hpp>
@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "run/simulation.hpp"
-#include "sph/outflow_layer.hpp"
+#include "sph/outflow_buffer.hpp"
 #include "sph_test_util.hpp"
 
 using namespace blast;
