@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
 
 #include "commands.hpp"
 #include "methods/simulation_factory.hpp"
@@ -13,6 +14,7 @@
 #include "run/run_loop.hpp"
 #include "scene_run.hpp"
 #include "scene/scene_error.hpp"
+#include "scene/render_params.hpp"
 #include "scene/scene_parser.hpp"
 
 namespace blast::tools {
@@ -34,6 +36,22 @@ std::string describe_outputs(const Scene& scene, const std::filesystem::path& di
       << "  scene.toml, scene.resolved.toml, log.txt\n";
   if (scene.probes.enabled) {
     out << "  probes.csv (every " << scene.probes.every_steps << " steps and at outputs)\n";
+  }
+  if (scene.states.enabled) {
+    out << "  states/state_<step>.h5 and states.xdmf (at "
+        << (scene.states.every_outputs > 1
+                ? "every " + std::to_string(scene.states.every_outputs) + "th output"
+                : std::string("every output"))
+        << ", the listed output times and the end)\n";
+  }
+  if (scene.render.frames) {
+    out << "  frames/" << render_field_name(scene.render.field) << "_<step>.png ("
+        << scene.render.width << " x " << scene.render.height << ", at every output)\n";
+  }
+  for (const Lineout& l : scene.lineouts) {
+    out << "  lineouts/" << l.name << "_<step>.png and .csv (" << render_field_name(l.field)
+        << " from (" << l.start[0] << ", " << l.start[1] << ") to (" << l.end[0] << ", "
+        << l.end[1] << "), at every output)\n";
   }
   if (scene.timestep.rule == TimestepRule::paper) {
     out << "time step     Eq. 25: at most " << scene.timestep.dt_initial << " s x n^2 on step n "

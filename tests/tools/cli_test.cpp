@@ -46,6 +46,16 @@ TEST_CASE("blast run --plan prints the assembled run and writes nothing", "[cli]
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.output, Catch::Contains("128 x 128 cells") && Catch::Contains("MiB") &&
                            Catch::Contains("probes.csv"));
+  CHECK_THAT(r.output, !Catch::Contains("frames/") && !Catch::Contains("states/"));
+  CHECK(fs::is_empty(out));
+  // Each output the scene asks for is in the plan.
+  const BlastResult asked = run_blast(
+      "run scenes/sedov.toml --plan --set render.frames=true --set states.enabled=true "
+      "--output " + out.string());
+  INFO(asked.output);
+  REQUIRE(asked.exit_code == 0);
+  CHECK_THAT(asked.output, Catch::Contains("frames/density_<step>.png (1024 x 1024") &&
+                               Catch::Contains("states/state_<step>.h5 and states.xdmf"));
   CHECK(fs::is_empty(out));
 }
 
