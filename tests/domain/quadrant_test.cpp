@@ -193,42 +193,50 @@ TEST_CASE("symmetry = \"quadrant\": a problem that is not mirror-symmetric is an
 TEST_CASE("hybrid quadrant: the grid of the quadrant follows the full domain's",
           "[domain][hybrid]") {
   // scenes/seed-blast.toml (50 x 50 coarse cells, particles at 0.01, p = 1000 in r < 0.1),
-  // five FVM steps with their SPH sub-steps, on the full domain and on its quadrant.
+  // five FVM steps with their SPH sub-steps, on the full domain and on its quadrant, with the
+  // seed code's Eq. 24 deposit and with the conservative one of the blast scenes (whose budget
+  // correction must leave the momentum normal to a mirror alone: it gave 7.1e-3 here).
   std::ifstream file(std::string(BLAST_SOURCE_DIR) + "/scenes/seed-blast.toml");
   std::stringstream text;
   text << file.rdbuf();
-  const std::vector<std::string> five_steps{"time.end=5e-3"};
-  std::vector<std::string> quadrant_steps = five_steps;
-  quadrant_steps.push_back("domain.symmetry=\"quadrant\"");
-  const Scene full_scene = parse_scene(text.str(), "seed-blast.toml", five_steps);
-  const Scene quadrant_scene = parse_scene(text.str(), "seed-blast.toml", quadrant_steps);
-  HybridSimulation full(full_scene), quadrant(quadrant_scene);
-  REQUIRE(run_simulation(full_scene, full, {}).steps == 5);
-  REQUIRE(run_simulation(quadrant_scene, quadrant, {}).steps == 5);
-  const GridView a = *full.grid(), b = *quadrant.grid();
-  const GridGeometry& f = *a.geometry;
-  const GridGeometry& q = *b.geometry;
-  REQUIRE(q.nx * 2 == f.nx);
-  REQUIRE(q.ny * 2 == f.ny);
-  double worst = 0.0, peak = 0.0;
-  for (auto [fa, fb] :
-       {std::pair{&a.conserved->density, &b.conserved->density},
-        std::pair{&a.conserved->momentum_x, &b.conserved->momentum_x},
-        std::pair{&a.conserved->momentum_y, &b.conserved->momentum_y},
-        std::pair{&a.conserved->energy, &b.conserved->energy}}) {
-    double scale = 0.0, diff = 0.0;
-    for (int j = 0; j < q.ny; ++j) {
-      for (int i = 0; i < q.nx; ++i) {
-        const double full_value = (*fa)[f.index(i + q.nx, j + q.ny)];
-        scale = std::max(scale, std::abs(full_value));
-        diff = std::max(diff, std::abs((*fb)[q.index(i, j)] - full_value));
+  for (const char* deposit : {"\"primitive-average\"", "\"conservative\""}) {
+    const std::vector<std::string> five_steps{"time.end=5e-3",
+                                              std::string("hybrid.deposit=") + deposit};
+    std::vector<std::string> quadrant_steps = five_steps;
+    quadrant_steps.push_back("domain.symmetry=\"quadrant\"");
+    const Scene full_scene = parse_scene(text.str(), "seed-blast.toml", five_steps);
+    const Scene quadrant_scene = parse_scene(text.str(), "seed-blast.toml", quadrant_steps);
+    HybridSimulation full(full_scene), quadrant(quadrant_scene);
+    REQUIRE(run_simulation(full_scene, full, {}).steps == 5);
+    REQUIRE(run_simulation(quadrant_scene, quadrant, {}).steps == 5);
+    const GridView a = *full.grid(), b = *quadrant.grid();
+    const GridGeometry& f = *a.geometry;
+    const GridGeometry& q = *b.geometry;
+    REQUIRE(q.nx * 2 == f.nx);
+    REQUIRE(q.ny * 2 == f.ny);
+    double worst = 0.0, peak = 0.0;
+    for (auto [fa, fb] :
+         {std::pair{&a.conserved->density, &b.conserved->density},
+          std::pair{&a.conserved->momentum_x, &b.conserved->momentum_x},
+          std::pair{&a.conserved->momentum_y, &b.conserved->momentum_y},
+          std::pair{&a.conserved->energy, &b.conserved->energy}}) {
+      double scale = 0.0, diff = 0.0;
+      for (int j = 0; j < q.ny; ++j) {
+        for (int i = 0; i < q.nx; ++i) {
+          const double full_value = (*fa)[f.index(i + q.nx, j + q.ny)];
+          scale = std::max(scale, std::abs(full_value));
+          diff = std::max(diff, std::abs((*fb)[q.index(i, j)] - full_value));
+        }
       }
+      worst = std::max(worst, diff / scale);
+      if (fa == &a.conserved->density) peak = scale;
     }
-    worst = std::max(worst, diff / scale);
-    if (fa == &a.conserved->density) peak = scale;
+    std::cout << "hybrid quadrant of seed-blast after 5 steps, deposit " << deposit
+              << ": largest difference " << worst
+              << " (relative to each field's largest value), peak density " << peak << "\n";
+    INFO("deposit " << deposit);
+    CHECK(peak > 1.5);  // the shell has formed
+    // Measured 1.6e-10 and 1.1e-10 (the full run is itself mirror-symmetric to about 1e-10).
+    CHECK(worst < 1e-9);
   }
-  std::cout << "hybrid quadrant of seed-blast after 5 steps: largest difference " << worst
-            << " (relative to each field's largest value), peak density " << peak << "\n";
-  CHECK(peak > 1.5);  // the shell has formed
-  CHECK(worst < 1e-9);
 }
