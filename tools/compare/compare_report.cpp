@@ -38,6 +38,10 @@ double ratio(const CompareData& data, Method slow, Method fast, double t) {
 
 std::string percent(double e) { return std::isfinite(e) ? number(100.0 * e, "%+.2f") + " %" : ""; }
 
+/// The probes' shock radius is 0 when no ring is denser than the ambient gas by 1 %: the shock
+/// has left the method's domain (the hybrid's 100 m box) and there is nothing to compare.
+bool shock_gone(const MethodData& m, double t) { return value_at(m.shock_radius, t) == 0.0; }
+
 }  // namespace
 
 std::string lineout_stem(std::size_t k, double time) {
@@ -76,9 +80,11 @@ std::string errors_csv(const Compare& compare, const CompareData& data) {
     const double ref_p = value_at(data.reference_peak, t);
     for (const MethodData& m : data.methods) {
       const double r = value_at(m.shock_radius, t), p = value_at(m.peak_density, t);
+      const bool gone = shock_gone(m, t);  // errors left empty
       out << number(t, "%.17g") << "," << method_name(m.run->method) << "," << number(r) << ","
-          << number(ref_r) << "," << number(relative_error(r, ref_r)) << "," << number(p) << ","
-          << number(ref_p) << "," << number(relative_error(p, ref_p)) << ","
+          << number(ref_r) << "," << (gone ? "" : number(relative_error(r, ref_r))) << ","
+          << number(p) << "," << number(ref_p) << ","
+          << (gone ? "" : number(relative_error(p, ref_p))) << ","
           << number(value_at(data.sedov_shock, t)) << "\n";
     }
   }
@@ -200,6 +206,11 @@ std::string report_markdown(const Compare& compare, const CompareRuns& runs,
           << or_dash(number(sedov, "%.4g")) << " |";
       for (const MethodData& m : data.methods) {
         const double v = value_at(peak ? m.peak_density : m.shock_radius, t);
+        if (shock_gone(m, t)) {
+          out << " " << (peak ? or_dash(number(v, "%.4g")) : std::string("-"))
+              << " | shock left the domain |";
+          continue;
+        }
         out << " " << or_dash(number(v, "%.4g")) << " | " << or_dash(percent(relative_error(v, ref)))
             << " |";
       }
