@@ -42,13 +42,10 @@ Scene sedov(int cells, DomainSymmetry symmetry) {
 }
 
 /// max over the quadrant's cells of |q - q_full| / max|q_full|, for each conserved variable.
-double quadrant_difference(const FvmSimulation& full, const FvmSimulation& quadrant) {
-  const GridGeometry& f = full.solver().geometry();
-  const GridGeometry& q = quadrant.solver().geometry();
+double quadrant_difference(const GridGeometry& f, const ConservedFields& a, const GridGeometry& q,
+                           const ConservedFields& b) {
   REQUIRE(q.nx * 2 == f.nx);
   REQUIRE(q.ny * 2 == f.ny);
-  const ConservedFields& a = full.solver().conserved();
-  const ConservedFields& b = quadrant.solver().conserved();
   double worst = 0.0;
   for (auto [fa, fb] : {std::pair{&a.density, &b.density}, std::pair{&a.momentum_x, &b.momentum_x},
                         std::pair{&a.momentum_y, &b.momentum_y}, std::pair{&a.energy, &b.energy}}) {
@@ -63,6 +60,11 @@ double quadrant_difference(const FvmSimulation& full, const FvmSimulation& quadr
     worst = std::max(worst, diff / scale);
   }
   return worst;
+}
+
+double quadrant_difference(const FvmSimulation& full, const FvmSimulation& quadrant) {
+  return quadrant_difference(full.solver().geometry(), full.solver().conserved(),
+                             quadrant.solver().geometry(), quadrant.solver().conserved());
 }
 
 }  // namespace
@@ -210,27 +212,9 @@ TEST_CASE("hybrid quadrant: the grid of the quadrant follows the full domain's",
     REQUIRE(run_simulation(full_scene, full, {}).steps == 5);
     REQUIRE(run_simulation(quadrant_scene, quadrant, {}).steps == 5);
     const GridView a = *full.grid(), b = *quadrant.grid();
-    const GridGeometry& f = *a.geometry;
-    const GridGeometry& q = *b.geometry;
-    REQUIRE(q.nx * 2 == f.nx);
-    REQUIRE(q.ny * 2 == f.ny);
-    double worst = 0.0, peak = 0.0;
-    for (auto [fa, fb] :
-         {std::pair{&a.conserved->density, &b.conserved->density},
-          std::pair{&a.conserved->momentum_x, &b.conserved->momentum_x},
-          std::pair{&a.conserved->momentum_y, &b.conserved->momentum_y},
-          std::pair{&a.conserved->energy, &b.conserved->energy}}) {
-      double scale = 0.0, diff = 0.0;
-      for (int j = 0; j < q.ny; ++j) {
-        for (int i = 0; i < q.nx; ++i) {
-          const double full_value = (*fa)[f.index(i + q.nx, j + q.ny)];
-          scale = std::max(scale, std::abs(full_value));
-          diff = std::max(diff, std::abs((*fb)[q.index(i, j)] - full_value));
-        }
-      }
-      worst = std::max(worst, diff / scale);
-      if (fa == &a.conserved->density) peak = scale;
-    }
+    const double worst = quadrant_difference(*a.geometry, *a.conserved, *b.geometry, *b.conserved);
+    const double peak =
+        *std::max_element(a.conserved->density.begin(), a.conserved->density.end());
     std::cout << "hybrid quadrant of seed-blast after 5 steps, deposit " << deposit
               << ": largest difference " << worst
               << " (relative to each field's largest value), peak density " << peak << "\n";
