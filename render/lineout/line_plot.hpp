@@ -34,9 +34,8 @@ struct PlotRequest {
   bool log_x = false;  ///< logarithmic x axis (0 < x_min < x_max); points with x <= 0 are gaps
   double x_min = 0.0, x_max = 1.0;
   std::vector<PlotSeries> series;
-  /// Where the legend goes, inside the plot: the corner the data leave empty (error against
-  /// cost falls to the bottom right, so nothing is cheap and accurate: bottom left).
-  LegendCorner legend = LegendCorner::top_right;
+  /// Where the legend goes, inside the plot; by default the corner the data leave emptiest.
+  LegendCorner legend = LegendCorner::best;
 };
 
 /// The plot; `font` for labels (a font of about height / 30 pixels reads well).

@@ -67,11 +67,9 @@ void write_runtime_plot(const std::filesystem::path& path, const Compare& compar
                         const CompareData& data) {
   render::PlotRequest r = time_plot(compare, "compare " + compare.name + ": wall time of each method",
                                     "wall time [s]");
-  r.legend = render::LegendCorner::top_right;
   for (const MethodData& m : data.methods) {
     r.series.push_back(line_of(method_label(m.run->method), method_colour(m.run->method), m.wall));
   }
-  // The legend sits top right: keep the left of the plot for it by starting the y axis at 0.
   write(path, r, compare, "runtime");
 }
 
@@ -112,7 +110,6 @@ void write_curve_plot(const std::filesystem::path& path, const Compare& compare,
       compare, "compare " + compare.name + (peak ? ": peak density" : ": shock radius"),
       peak ? "peak density [kg/m^3]" : "shock radius [m]");
   r.log_y = peak;
-  if (!peak) r.legend = render::LegendCorner::top_right;
   if (!data.sedov_shock.empty()) {
     TimeSeries sedov = data.sedov_shock;
     if (peak) {
