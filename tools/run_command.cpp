@@ -38,11 +38,13 @@ std::string describe_outputs(const Scene& scene, const std::filesystem::path& di
     out << "  probes.csv (every " << scene.probes.every_steps << " steps and at outputs)\n";
   }
   if (scene.states.enabled) {
-    out << "  states/state_<step>.h5 and states.xdmf (at "
-        << (scene.states.every_outputs > 1
-                ? "every " + std::to_string(scene.states.every_outputs) + "th output"
-                : std::string("every output"))
-        << ", the listed output times and the end)\n";
+    out << "  states/state_<step>.h5 and states.xdmf (";
+    if (scene.states.every_outputs > 1) {
+      out << "one every " << scene.states.every_outputs << " outputs";
+    } else {
+      out << "at every output";
+    }
+    out << ", the listed output times and the end)\n";
   }
   if (scene.render.frames) {
     out << "  frames/" << render_field_name(scene.render.field) << "_<step>.png ("

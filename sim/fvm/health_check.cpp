@@ -31,7 +31,8 @@ bool all_interior_physical(const GridGeometry& g, const ConservedFields& fields)
       // 2 rho E - |m|^2 = 2 rho^2 p / (gamma - 1): NaN or infinite if anything is, and the
       // comparisons are false for NaN.
       const double margin = 2.0 * rho[i] * energy[i] - (mx[i] * mx[i] + my[i] * my[i]);
-      const bool good = rho[i] > 0.0 && margin > 0.0 && std::abs(margin) <= std::numeric_limits<double>::max();
+      const bool good = rho[i] > 0.0 && margin > 0.0 &&
+                        std::abs(margin) <= std::numeric_limits<double>::max();
       bad += !good;
     }
   }

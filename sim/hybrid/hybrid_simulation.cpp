@@ -395,16 +395,16 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
 void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
                                         const std::vector<Conserved>& sph_state,
                                         std::vector<Conserved>& updated) {
+  // A reflecting side is a mirror: the gas beyond it is this gas mirrored, its momentum normal
+  // to the side the opposite, so the budget of the mirror-extended domain for that component
+  // is zero and nothing is given back. Corrected on a quadrant's own cells, the x-momentum
+  // budget (which the full domain's mirror quadrants cancel) pushed its gas away from the full
+  // run's: 7.1e-3 after five steps of seed-blast with the conservative deposit; the full run
+  // itself, mirror-symmetric, has a zero x-momentum budget to round-off.
+  const bool mirrored_x = sides_.reflect_x_low || sides_.reflect_x_high;
+  const bool mirrored_y = sides_.reflect_y_low || sides_.reflect_y_high;
   for (double Conserved::*q :
        {&Conserved::density, &Conserved::momentum_x, &Conserved::momentum_y, &Conserved::energy}) {
-    // A reflecting side is a mirror: the gas beyond it is this gas mirrored, its momentum normal
-    // to the side the opposite, so the budget of the mirror-extended domain for that component
-    // is zero and nothing is given back. Corrected on a quadrant's own cells, the x-momentum
-    // budget (which the full domain's mirror quadrants cancel) pushed its gas away from the full
-    // run's: 7.1e-3 after five steps of seed-blast with the conservative deposit; the full run
-    // itself, mirror-symmetric, has a zero x-momentum budget to round-off.
-    const bool mirrored_x = sides_.reflect_x_low || sides_.reflect_x_high;
-    const bool mirrored_y = sides_.reflect_y_low || sides_.reflect_y_high;
     if ((q == &Conserved::momentum_x && mirrored_x) ||
         (q == &Conserved::momentum_y && mirrored_y)) {
       continue;

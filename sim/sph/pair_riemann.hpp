@@ -363,7 +363,7 @@ inline void PairRiemannBatch::solve(const GammaConstants& gas) {
   double *p = p_.data(), *u = u_.data(), *status = status_.data();
   // 1. Side constants, the vacuum test and the initial guess: PVRS for every problem, then
   //    TRRS / TSRS for the few that are not smooth (most GSPH pairs are neighbours in a smooth
-  //    flow: 94 % in sod-sph), gathered into a list as the iterations below do.
+  //    flow: 94 % in sod-sph), packed as the iterations below are.
   double* smooth = u_.data();  // u* is written only at step 3: scratch until then
 #pragma omp simd
   for (long k = 0; k < n; ++k) {

@@ -33,6 +33,13 @@ struct MethodData {
   long steps = 0;
 };
 
+/// The probes' shock radius is 0 when no ring is denser than the ambient gas by 1 %: after
+/// t = 0 that means the shock has left the method's domain (the hybrid's 100 m box), and its
+/// radius and peak density have nothing to be compared with.
+[[nodiscard]] inline bool shock_left_domain(double time, double shock_radius) {
+  return time > 0.0 && shock_radius == 0.0;
+}
+
 struct CompareData {
   std::vector<MethodData> methods;  ///< the methods that completed
   std::vector<LineoutAt> lineouts;  ///< one per Compare::times

@@ -124,11 +124,11 @@ void write_curve_plot(const std::filesystem::path& path, const Compare& compare,
                                peak ? data.reference_peak : data.reference_shock, 2.0));
   }
   for (const MethodData& m : data.methods) {
-    // Once the shock has left a method's domain (its probes' radius is 0) there is no shock to
-    // plot: those times are a gap in both curves, not a fall to zero.
+    // Once the shock has left a method's domain there is no shock to plot: those times are a
+    // gap in both curves, not a fall to zero.
     TimeSeries curve = peak ? m.peak_density : m.shock_radius;
     for (std::size_t k = 0; k < curve.value.size() && k < m.shock_radius.value.size(); ++k) {
-      if (m.shock_radius.value[k] == 0.0 && m.shock_radius.time[k] > 0.0) curve.value[k] = NAN;
+      if (shock_left_domain(m.shock_radius.time[k], m.shock_radius.value[k])) curve.value[k] = NAN;
     }
     r.series.push_back(line_of(method_label(m.run->method), method_colour(m.run->method), curve));
   }

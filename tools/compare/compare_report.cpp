@@ -38,9 +38,9 @@ double ratio(const CompareData& data, Method slow, Method fast, double t) {
 
 std::string percent(double e) { return std::isfinite(e) ? number(100.0 * e, "%+.2f") + " %" : ""; }
 
-/// The probes' shock radius is 0 when no ring is denser than the ambient gas by 1 %: the shock
-/// has left the method's domain (the hybrid's 100 m box) and there is nothing to compare.
-bool shock_gone(const MethodData& m, double t) { return value_at(m.shock_radius, t) == 0.0; }
+bool shock_gone(const MethodData& m, double t) {
+  return shock_left_domain(t, value_at(m.shock_radius, t));
+}
 
 }  // namespace
 
