@@ -122,7 +122,7 @@ bool check_cells(SectionReader& in, const char* axis, double extent, double h) {
   return true;
 }
 
-Domain read_domain(Context& ctx, Method method) {
+Domain read_domain(Context& ctx) {
   SectionReader in = ctx.reader("domain");
   Domain d;
   auto x = in.real_array<2>("x");
@@ -373,7 +373,7 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name,
   Context ctx{root, source_name, log, {}};
   check_top_level(ctx);
   read_scene_section(ctx, scene);
-  scene.domain = read_domain(ctx, scene.method);
+  scene.domain = read_domain(ctx);
   scene.gamma = ctx.reader("gas").real("gamma");
   scene.ambient = read_ambient(ctx, scene.domain);
   scene.regions = read_regions(ctx, scene.gamma, scene.domain);
