@@ -4,9 +4,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "run/simulation.hpp"
 #include "sph/kernels.hpp"
+#include "sph/outflow_buffer.hpp"
 
 namespace blast::sph {
 namespace {
@@ -59,11 +61,40 @@ long reconstruct_pairs(const PairSteps13& s, long lanes) {
   return fallbacks;
 }
 
+/// Pairs of an active particle and a buffer particle that moves out through an open side
+/// (`open_sides`, outflow_buffer.hpp): the star state becomes the active particle's own
+/// pressure and normal velocity, the solution of the Riemann problem between its state and a
+/// copy of it. So the buffer continues each particle's own state across the side, as the FVM's
+/// zero-gradient ghost cells continue the edge cell's (the face flux is the edge cell's own),
+/// and the buffer's pressure, a bin average that lags behind a shock leaving through the side,
+/// pulls on no particle. (With the Riemann problem against the buffer's state, Sod's
+/// post-shock state at the outlet came out 3.8 / 5.3 / 5.1 % off in density, pressure,
+/// velocity; with this, 0.37 / 0.47 / 0.76 %: the stability test "SPH: a shock leaves through
+/// an outflow end".) A buffer particle at rest, or one that the gas streams in past, holds its
+/// own state, as the paper's frozen particles do.
+void zero_gradient_at_buffers(const ParticleArrays& p, const Box& open_sides,
+                              const std::uint32_t* pair_i, const std::uint32_t* pair_j,
+                              long lanes, double* star_p, double* star_u) {
+  const auto frozen = static_cast<std::int8_t>(ParticleRegion::boundary);
+  for (long k = 0; k < lanes; ++k) {
+    const std::size_t i = pair_i[k], j = pair_j[k];
+    const bool i_buffer = p.region[i] == frozen, j_buffer = p.region[j] == frozen;
+    if (i_buffer == j_buffer) continue;
+    const std::size_t gas = i_buffer ? j : i, buffer = i_buffer ? i : j;
+    if (!moves_out(open_sides, p.x[buffer], p.y[buffer], p.vx[buffer], p.vy[buffer])) continue;
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];  // e = x_ij / r, as the pair's
+    const double r = std::sqrt(dx * dx + dy * dy);
+    if (!(r > 0.0)) continue;  // coincident: no interaction
+    star_p[k] = p.pressure[gas];
+    star_u[k] = (p.vx[gas] * dx + p.vy[gas] * dy) / r;
+  }
+}
+
 }  // namespace
 
 template <class Kernel>
 ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
-                                 const PairScheme& scheme) {
+                                 const PairScheme& scheme, const Box* open_sides) {
   const std::size_t real = list.owners();
   const auto frozen = static_cast<std::int8_t>(ParticleRegion::boundary);
   long pairs = 0, fallbacks = 0;
@@ -143,6 +174,9 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
           star_u[k] = trivial[k] != 0.0 ? trivial_u[k] : star.velocity;
         }
       }
+      if (open_sides != nullptr) {
+        zero_gradient_at_buffers(p, *open_sides, pair_i, pair_j, lanes, star_p, star_u);
+      }
       // Steps 5-7, a SIMD loop over the pairs (gathers of the particle fields).
       double *force_x = buffer.force_x.data(), *force_y = buffer.force_y.data();
       double* energy_rate = buffer.energy_rate.data();
@@ -182,8 +216,8 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
 }
 
 template ForceCounters ForceLoop::compute<GaussianKernel>(ParticleArrays&, const NeighbourList&,
-                                                          const PairScheme&);
+                                                          const PairScheme&, const Box*);
 template ForceCounters ForceLoop::compute<CubicSplineKernel>(ParticleArrays&, const NeighbourList&,
-                                                             const PairScheme&);
+                                                             const PairScheme&, const Box*);
 
 }  // namespace blast::sph

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "sph/ghosts.hpp"
 #include "sph/gsph_pair.hpp"
 #include "sph/neighbour_list.hpp"
 #include "sph/particles.hpp"
@@ -27,10 +28,13 @@ struct ForceCounters {
 
 class ForceLoop {
  public:
-  /// Fills ax, ay, ae of particles [0, list.owners()).
+  /// Fills ax, ay, ae of particles [0, list.owners()). With `open_sides`, the frozen particles
+  /// that move out through an outflow side of it are the stand-alone SPH's zero-gradient
+  /// buffer (outflow_buffer.hpp), and a pair of one with an active particle takes the active
+  /// particle's own state as its star state (zero_gradient_at_buffers in the .cpp).
   template <class Kernel>
   ForceCounters compute(ParticleArrays& particles, const NeighbourList& list,
-                        const PairScheme& scheme);
+                        const PairScheme& scheme, const Box* open_sides = nullptr);
 
  private:
   /// One thread's pairs of the current block of particles, a struct of arrays with one entry

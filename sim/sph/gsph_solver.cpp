@@ -95,7 +95,8 @@ void GsphSolver::step(double dt) {
   scheme.g1 = params_.conduction_g1;
   scheme.g2 = params_.conduction_g2;
   scheme.dt = dt;
-  const ForceCounters f = forces_.compute<Kernel>(particles_, neighbours_, scheme);
+  const ForceCounters f = forces_.compute<Kernel>(particles_, neighbours_, scheme,
+                                                  outflow_buffers() ? &box_ : nullptr);
   counters_.pairs += f.pairs;
   counters_.reconstruction_fallbacks += f.reconstruction_fallbacks;
   lap(times_.forces, clock);

@@ -14,12 +14,20 @@ namespace {
 constexpr auto kFrozen = static_cast<std::int8_t>(ParticleRegion::boundary);
 /// A bin's buffer takes the gas's state only where the gas leaves faster than this fraction of
 /// the sound speed: resting gas leaves the frozen rows as laid (the summation density of a
-/// resting lattice is not exactly its density: refreshing it would stir the ambient gas).
+/// resting lattice is not exactly its density: refreshing it would stir the ambient gas). A
+/// shock arriving at the side meets still rows holding the gas ahead of it, which is what lies
+/// beyond the side, until the gas at the side moves. (With the zero-gradient pairs of
+/// gsph_forces.cpp, Sod's outlet test gives the same for any threshold from Mach 0.02 to 0.1,
+/// 1.7 % off below 0.01; refreshing also where the pressure next to the rows differs from
+/// theirs by 0.1 %, the rows followed the shock's precursor: 1.8 / 2.4 / 2.7 % instead of
+/// 0.37 / 0.47 / 0.76 %.)
 constexpr double kOutflowMach = 0.05;
-/// Depth of the strip sampled inside a side, in smoothing lengths of the sampled particles. The
-/// nearer the sample, the less a leaving shock's smeared front is mixed into the buffer: Sod's
-/// post-shock state at the outlet came out 6.1 / 8.5 / 8.4 % off (density, pressure, velocity)
-/// with 2 h, 3.8 / 5.3 / 5.0 % with 1 h, 3.6 / 5.1 / 4.8 % with 0.75 h or 0.5 h.
+/// Depth of the strip sampled inside a side, in smoothing lengths of the sampled particles.
+/// Sod's post-shock state at the outlet, before the zero-gradient pairs (gsph_forces.cpp),
+/// came out 6.1 / 8.5 / 8.4 % off (density, pressure, velocity) with 2 h, 3.8 / 5.3 / 5.0 % with
+/// 1 h, 3.6 / 5.1 / 4.8 % with 0.75 h or 0.5 h; with them, and the buffer refreshed every step
+/// (measured only so), 3.0 / 4.1 / 4.2 % with 0.5 h, 1.9 / 2.7 / 2.9 % with 0.75 h, 1.4 / 1.9 /
+/// 2.2 % with 1 h, 1.5 / 2.2 / 1.9 % with 1.5 h, 4.5 / 6.3 / 6.1 % with 2 h.
 constexpr double kStripDepth = 1.0;
 /// Width of the bins along a side, in smoothing lengths of the buffer.
 constexpr double kBinWidth = 2.0;

@@ -72,7 +72,6 @@ SphSimulation::SphSimulation(const Scene& scene)
     }
   }
   sph::ParticleArrays particles = sph::make_lattice(scene, current_box());
-  next_id_ = static_cast<std::int64_t>(particles.size());
   const Domain box = current_box();
   solver_ = std::make_unique<sph::GsphSolver>(
       std::move(particles), sph::Box{box.x_min, box.x_max, box.y_min, box.y_max, box.boundary},
@@ -131,7 +130,14 @@ void SphSimulation::grow_while_near_edge() {
     const Domain old_box = current_box();
     if (!growth_->grow()) break;
     const Domain box = current_box();
-    sph::grow_lattice(solver_->edit_particles(), scene_, old_box, box, next_id_);
+    // New ids from the particles themselves: after a restart the saved particles include the
+    // rows of earlier growths, which a count from the first lattice would give out again.
+    const sph::ParticleArrays& held = solver_->particles();
+    std::int64_t next_id = 0;
+    for (std::size_t k = 0; k < solver_->real_count(); ++k) {
+      next_id = std::max(next_id, held.id[k] + 1);
+    }
+    sph::grow_lattice(solver_->edit_particles(), scene_, old_box, box, next_id);
     solver_->set_box({box.x_min, box.x_max, box.y_min, box.y_max, box.boundary});
     solver_->refresh();
     std::ostringstream event;

@@ -58,7 +58,6 @@ class SphSimulation final : public Simulation {
   double spacing_;
   std::optional<DomainGrowth> growth_;
   std::unique_ptr<sph::GsphSolver> solver_;
-  std::int64_t next_id_ = 0;
   double ambient_sound_speed_ = 0.0;
   double time_ = 0.0;
   long steps_ = 0;

@@ -301,14 +301,15 @@ TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region wi
   CHECK(watch.last_beyond_ == 0);
 }
 
-// Fails, by less: measured at t = 0.5 (0.1 after the shock reached x = 1), in 0.9 < x < 1, with
-// the zero-gradient outflow buffer (sph/outflow_buffer.hpp, the default): density 3.8 %, pressure
-// 5.3 % and velocity 5.1 % off the post-shock state. The rest is the buffer's start: the lattice
-// rows beyond the side, laid at the pre-shock spacing, take the shocked state and drift out,
-// and while they go the particles next to them count fewer neighbours (a reflected rarefaction,
-// then a plateau of about rho = 0.256). With the paper's frozen particles (outflow = "frozen"),
-// which the shock hits as a wall: 26.8 %, 33.0 % and 10.4 %. [!mayfail] until within 2 %.
-TEST_CASE("SPH: a shock leaves through an outflow end", "[stability][sph][!mayfail]") {
+// Measured at t = 0.5 (0.1 after the shock reached x = 1), in 0.9 < x < 1, with the
+// zero-gradient open side (sph/outflow_buffer.hpp, the default): density 0.37 %, pressure
+// 0.47 % and velocity 0.76 % off the post-shock state. Before the pairs with moving buffer
+// particles took the gas particle's own state as their star state (gsph_forces.cpp,
+// zero_gradient_at_buffers), the buffer's bin-averaged state, behind the shock as it left,
+// pulled on the particles at the side: 3.8 %, 5.3 % and 5.1 % (a reflected rarefaction, then a
+// plateau of about rho = 0.256). With the paper's frozen particles (outflow = "frozen"), which
+// the shock hits as a wall: 26.8 %, 33.0 % and 10.4 %.
+TEST_CASE("SPH: a shock leaves through an outflow end", "[stability][sph]") {
   const Scene s = sod_leaving(Method::sph);
   SphSimulation simulation(s);
   const RunSummary summary = run_simulation(s, simulation, {});
