@@ -259,6 +259,26 @@ void SphSimulation::restore(const StateSnapshot& snapshot) {
                              " is not the scene's " + std::to_string(solver_->gas().gamma));
   }
   sph::ParticleArrays p = sph::particles_from_snapshot(*snapshot.particles);
+  if (growth_) {
+    // The box the saved run had grown to: the first of the growth sequence that holds every
+    // active particle (the lattice of each growth fills its box; particles that leave it join
+    // the frozen rows beyond). Without it the resumed run had its first, small box, and the
+    // gas beyond it was taken for leaving.
+    auto holds_the_gas = [&](const Domain& box) {
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        if (p.region[k] == static_cast<std::int8_t>(ParticleRegion::boundary)) continue;
+        if (p.x[k] < box.x_min || p.x[k] > box.x_max || p.y[k] < box.y_min ||
+            p.y[k] > box.y_max) {
+          return false;
+        }
+      }
+      return true;
+    };
+    while (!holds_the_gas(current_box()) && growth_->grow()) {
+    }
+    const Domain box = current_box();
+    solver_->set_box({box.x_min, box.x_max, box.y_min, box.y_max, box.boundary});
+  }
   solver_->restore(std::move(p));
 }
 

@@ -146,6 +146,54 @@ enabled = true
 )";
 }
 
+/// A Sedov blast on a growing SPH quadrant: the box grows at steps 10, 16 and 21 (t = 0.01,
+/// 0.040, 0.078), once before the stop at the second output and twice after it. (Resumed, the
+/// box used to be the first one, and the states differed from the uninterrupted run's.)
+std::string sph_growing_text() {
+  return R"([scene]
+name = "io-sph-growing"
+method = "sph"
+
+[domain]
+x = [-1.0, 1.0]
+y = [-1.0, 1.0]
+cell_size = 0.03125
+boundary = "outflow"
+symmetry = "quadrant"
+
+[domain_growth]
+enabled = true
+initial_size = 0.5
+increments = [0.25]
+limits = []
+
+[ambient]
+density = 1.0
+pressure = 1e-5
+
+[[region]]
+shape = "circle"
+center = [0.0, 0.0]
+radius = 0.04
+density = 1.0
+energy = 1.0
+
+[probes]
+enabled = false
+center = [0.0, 0.0]
+
+[time]
+end = 0.08
+
+[output]
+times = [0.01, 0.02, 0.05]
+progress = false
+
+[states]
+enabled = true
+)";
+}
+
 /// A small hybrid blast: particles appear, are removed and the ring is laid anew every step.
 std::string hybrid_blast_text() {
   return R"([scene]
@@ -218,6 +266,9 @@ TEST_CASE("an SPH run stopped and resumed ends bit-identical", "[io][sph]") {
   SECTION("tube, stopped at an output") { check_sph_resume(sph_tube_text(), "io-sph-tube", true); }
   SECTION("tube, stopped between outputs") {
     check_sph_resume(sph_tube_text(), "io-sph-tube-step", false);
+  }
+  SECTION("growing quadrant, stopped at an output after a growth") {
+    check_sph_resume(sph_growing_text(), "io-sph-growing", true);
   }
   SECTION("box with reflecting walls, stopped between outputs") {
     check_sph_resume(sph_box_text(), "io-sph-box", false);
