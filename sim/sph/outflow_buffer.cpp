@@ -25,9 +25,9 @@ constexpr double kOutflowMach = 0.05;
 /// Depth of the strip sampled inside a side, in smoothing lengths of the sampled particles.
 /// Sod's post-shock state at the outlet, before the zero-gradient pairs (gsph_forces.cpp),
 /// came out 6.1 / 8.5 / 8.4 % off (density, pressure, velocity) with 2 h, 3.8 / 5.3 / 5.0 % with
-/// 1 h, 3.6 / 5.1 / 4.8 % with 0.75 h or 0.5 h; with them, and the buffer refreshed every step
-/// (measured only so), 3.0 / 4.1 / 4.2 % with 0.5 h, 1.9 / 2.7 / 2.9 % with 0.75 h, 1.4 / 1.9 /
-/// 2.2 % with 1 h, 1.5 / 2.2 / 1.9 % with 1.5 h, 4.5 / 6.3 / 6.1 % with 2 h.
+/// 1 h, 3.6 / 5.1 / 4.8 % with 0.75 h or 0.5 h; with them, 0.37 / 0.47 / 0.76 % with 1 h. (A
+/// variant refreshed every step was as sensitive to the depth: 3.0 / 4.1 / 4.2 % with 0.5 h,
+/// 1.4 / 1.9 / 2.2 % with 1 h, 4.5 / 6.3 / 6.1 % with 2 h.)
 constexpr double kStripDepth = 1.0;
 /// Width of the bins along a side, in smoothing lengths of the buffer.
 constexpr double kBinWidth = 2.0;
