@@ -60,8 +60,10 @@ Image lineout_plot(const Lineout& lineout, const LineoutData& data, const std::s
                               data.reference.distance,
                               data.reference.value});
   }
-  request.series.push_back(
-      {"FVM", SeriesStyle::steps, {31, 119, 180, 255}, 2.0, data.fvm.distance, data.fvm.value});
+  if (!data.fvm.empty()) {  // a stand-alone SPH run has no grid (its legend showed "FVM")
+    request.series.push_back(
+        {"FVM", SeriesStyle::steps, {31, 119, 180, 255}, 2.0, data.fvm.distance, data.fvm.value});
+  }
   if (!data.sph.empty()) {
     request.series.push_back({"SPH particles",
                               SeriesStyle::dots,
