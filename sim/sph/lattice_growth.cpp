@@ -1,6 +1,8 @@
 // See lattice_growth.hpp.
 #include "sph/lattice_growth.hpp"
 
+#include <algorithm>
+
 #include "run/simulation.hpp"
 #include "sph/lattice.hpp"
 
@@ -25,7 +27,9 @@ bool inside(const Domain& d, double x, double y) {
 }  // namespace
 
 void grow_lattice(ParticleArrays& p, const Scene& scene, const Domain& old_box,
-                  const Domain& new_box, std::int64_t& next_id) {
+                  const Domain& new_box) {
+  std::int64_t next_id = 0;
+  for (const std::int64_t id : p.id) next_id = std::max(next_id, id + 1);
   const auto frozen = static_cast<std::int8_t>(ParticleRegion::boundary);
   const auto active = static_cast<std::int8_t>(ParticleRegion::active);
   for (std::size_t k = 0; k < p.size(); ++k) {

@@ -14,10 +14,11 @@ namespace blast::sph {
 
 /// Extends the real particles `particles` (ghosts dropped) from `old_box` to `new_box`, which
 /// holds it: frozen particles inside new_box become active; lattice sites of new_box and its
-/// frozen rows that lay outside old_box and its frozen rows get new particles, ids from
-/// `next_id` on.
+/// frozen rows that lay outside old_box and its frozen rows get new particles, with ids above
+/// every id the particles hold (taken from the particles, not from a counter: after a restart
+/// the saved particles include the rows of earlier growths).
 void grow_lattice(ParticleArrays& particles, const Scene& scene, const Domain& old_box,
-                  const Domain& new_box, std::int64_t& next_id);
+                  const Domain& new_box);
 
 /// Whether an active particle within `margin` of a side marked in `sides` (Side order) of `box`
 /// moves faster than `speed`: the blast has reached it. (Speed, not density: the summation

@@ -72,10 +72,8 @@ SphSimulation::SphSimulation(const Scene& scene)
     }
   }
   sph::ParticleArrays particles = sph::make_lattice(scene, current_box());
-  const Domain box = current_box();
-  solver_ = std::make_unique<sph::GsphSolver>(
-      std::move(particles), sph::Box{box.x_min, box.x_max, box.y_min, box.y_max, box.boundary},
-      IdealGas{scene.gamma}, scene.sph);
+  solver_ = std::make_unique<sph::GsphSolver>(std::move(particles), solver_box(),
+                                              IdealGas{scene.gamma}, scene.sph);
   // The solver's first h may already need a wider box (mirror ghosts).
   if (growth_) grow_while_near_edge();
 }
@@ -93,6 +91,11 @@ Domain SphSimulation::current_box() const {
   if (w.j_end < full.ny) d.y_max = full.y_min + w.j_end * spacing_;
   d.boundary = growth_->boundaries();
   return d;
+}
+
+sph::Box SphSimulation::solver_box() const {
+  const Domain d = current_box();
+  return {d.x_min, d.x_max, d.y_min, d.y_max, d.boundary};
 }
 
 void SphSimulation::advance(double dt) {
@@ -130,15 +133,8 @@ void SphSimulation::grow_while_near_edge() {
     const Domain old_box = current_box();
     if (!growth_->grow()) break;
     const Domain box = current_box();
-    // New ids from the particles themselves: after a restart the saved particles include the
-    // rows of earlier growths, which a count from the first lattice would give out again.
-    const sph::ParticleArrays& held = solver_->particles();
-    std::int64_t next_id = 0;
-    for (std::size_t k = 0; k < solver_->real_count(); ++k) {
-      next_id = std::max(next_id, held.id[k] + 1);
-    }
-    sph::grow_lattice(solver_->edit_particles(), scene_, old_box, box, next_id);
-    solver_->set_box({box.x_min, box.x_max, box.y_min, box.y_max, box.boundary});
+    sph::grow_lattice(solver_->edit_particles(), scene_, old_box, box);
+    solver_->set_box(solver_box());
     solver_->refresh();
     std::ostringstream event;
     event.precision(9);
@@ -276,8 +272,7 @@ void SphSimulation::restore(const StateSnapshot& snapshot) {
     };
     while (!holds_the_gas(current_box()) && growth_->grow()) {
     }
-    const Domain box = current_box();
-    solver_->set_box({box.x_min, box.x_max, box.y_min, box.y_max, box.boundary});
+    solver_->set_box(solver_box());
   }
   solver_->restore(std::move(p));
 }

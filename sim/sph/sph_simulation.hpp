@@ -53,6 +53,8 @@ class SphSimulation final : public Simulation {
   void grow_while_near_edge();
   /// Whether the box is too narrow for the mirror ghosts of its reflecting walls.
   [[nodiscard]] bool narrower_than_mirror_ghosts() const;
+  /// current_box() as the solver's walls.
+  [[nodiscard]] sph::Box solver_box() const;
 
   Scene scene_;  ///< for laying new lattice rows when the domain grows
   double spacing_;
