@@ -168,9 +168,56 @@ const sph::ParticleArrays* HybridSimulation::particle_arrays() const {
 
 std::vector<std::int8_t> HybridSimulation::current_regions() const {
   const GridGeometry& g = fvm_.geometry();
-  return hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
-                                  params_.active_width, params_.boundary_width, params_.gap_fill,
-                                  sides_);
+  std::vector<std::int8_t> region =
+      hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
+                               params_.active_width, params_.boundary_width, params_.gap_fill,
+                               sides_);
+  hold_inflow_sides(region);
+  return region;
+}
+
+// Whether the gas enters through open side `side` (Domain::boundary's order) at its interior
+// edge cell (i, j), faster than Mach 0.05: quiet gas, which drifts either way by round-off and
+// the summation bias of the particles, counts as resting.
+bool HybridSimulation::streams_in(int i, int j, int side) const {
+  const PrimitiveFields& q = fvm_.primitives();
+  const std::size_t edge = fvm_.geometry().index(i, j);
+  const double outward = side == 0   ? -q.velocity_x[edge]
+                         : side == 1 ? q.velocity_x[edge]
+                         : side == 2 ? -q.velocity_y[edge]
+                                     : q.velocity_y[edge];
+  return outward < -0.05 * fvm_.gas().sound_speed(q.density[edge], q.pressure[edge]);
+}
+
+// Where the gas streams in through an open side, the active particles stay boundary_width cells
+// away from it: those cells are SPH boundary cells, whose frozen particles are laid anew from
+// the FVM every step and drift in with the gas (joining the active ones when they reach an
+// active cell), so the FVM's inflow condition feeds the particle region. Active particles at
+// the side itself have nothing upstream of them - no particle enters behind them, and the ring
+// beyond the side is laid only where the gas leaves (lay_outflow_ring) - so the gas drained
+// away from the side: in Toro's test 5 (inflow at Mach 1.9 at x = 1) the cells at the inflow end
+// fell to density 1.1 instead of 5.99 and the tube's mass balance through its ends was 13 % off;
+// with the side held, 6.0 and 2.9e-7. In Sod's tube with the rarefaction out through x = 0 the
+// end cell held 0.45 instead of the exact 0.651 (0.65 now).
+void HybridSimulation::hold_inflow_sides(std::vector<std::int8_t>& region) const {
+  const GridGeometry& g = fvm_.geometry();
+  const int depth = params_.boundary_width;
+  const auto hold = [&](int i, int j) {
+    std::int8_t& cell = region[static_cast<std::size_t>(j) * g.nx + i];
+    if (cell == kCellActive) cell = static_cast<std::int8_t>(CellRegion::sph_boundary);
+  };
+  for (int j = 0; j < g.ny; ++j) {
+    for (int k = 0; k < std::min(depth, g.nx); ++k) {
+      if (sides_.open(0) && streams_in(0, j, 0)) hold(k, j);
+      if (sides_.open(1) && streams_in(g.nx - 1, j, 1)) hold(g.nx - 1 - k, j);
+    }
+  }
+  for (int i = 0; i < g.nx; ++i) {
+    for (int k = 0; k < std::min(depth, g.ny); ++k) {
+      if (sides_.open(2) && streams_in(i, 0, 2)) hold(i, k);
+      if (sides_.open(3) && streams_in(i, g.ny - 1, 3)) hold(i, g.ny - 1 - k);
+    }
+  }
 }
 
 double HybridSimulation::stable_time_step() {
@@ -267,16 +314,13 @@ void HybridSimulation::lay_outflow_ring(const std::vector<std::int8_t>& new_regi
       if (inside) continue;
       const int ci = std::clamp(i, 0, g.nx - 1), cj = std::clamp(j, 0, g.ny - 1);
       if (new_region[static_cast<std::size_t>(cj) * g.nx + ci] == kCellFvm) continue;
-      // Only where the gas leaves or rests (inflow slower than Mach 0.05, which quiet gas is):
-      // frozen particles drift with their velocity, and where the gas enters they would drift
-      // in and join the active ones on top of the gas already there (Toro's test 5, which
-      // streams in at both ends, gained 130 % of its mass).
-      const std::size_t edge = g.index(ci, cj);
-      const double outward_x = i < 0 ? -q.velocity_x[edge] : i >= g.nx ? q.velocity_x[edge] : 0.0;
-      const double outward_y = j < 0 ? -q.velocity_y[edge] : j >= g.ny ? q.velocity_y[edge] : 0.0;
-      const double slow_inflow =
-          -0.05 * fvm_.gas().sound_speed(q.density[edge], q.pressure[edge]);
-      if (outward_x < slow_inflow || outward_y < slow_inflow) continue;
+      // Only where the gas leaves or rests: frozen particles drift with their velocity, and
+      // where the gas enters they would drift in and join the active ones on top of the gas
+      // already there (Toro's test 5, which streams in at both ends, gained 130 % of its
+      // mass). Those sides are held instead (hold_inflow_sides).
+      const bool in_x = (i < 0 && streams_in(ci, cj, 0)) || (i >= g.nx && streams_in(ci, cj, 1));
+      const bool in_y = (j < 0 && streams_in(ci, cj, 2)) || (j >= g.ny && streams_in(ci, cj, 3));
+      if (in_x || in_y) continue;
       for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
         // The state at the site's projection on the interior cell centres.
         const double x = std::clamp(site[0], g.x_center(0), g.x_center(g.nx - 1));
