@@ -19,14 +19,16 @@ target_compile_options(blast_io PRIVATE ${BLAST_OPT_FLAGS})
 # validates it, so it is built into blast_sim (as fvm/fvm_params.cpp is).
 target_sources(blast_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/state_params.cpp)
 
-# Provenance: the git revision and the flags, recorded in every run's log.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE BLAST_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT BLAST_GIT_REVISION)
-  set(BLAST_GIT_REVISION "unknown")
-endif()
+# Provenance: the git revision (taken at every build, sim/io/git_revision.cmake) and the flags,
+# recorded in every run's log and state.
+set(BLAST_REVISION_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp)
+add_custom_target(blast_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${BLAST_REVISION_SOURCE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${BLAST_REVISION_SOURCE}
+  VERBATIM)
+target_sources(blast_io PRIVATE ${BLAST_REVISION_SOURCE})
+add_dependencies(blast_io blast_git_revision)
 string(REPLACE ";" " " BLAST_FLAGS_TEXT "${CMAKE_BUILD_TYPE} ${BLAST_OPT_FLAGS}")
 set_source_files_properties(run_log.cpp PROPERTIES COMPILE_DEFINITIONS
-  "BLAST_CODE_VERSION=\"${PROJECT_VERSION}-${BLAST_GIT_REVISION}\";BLAST_BUILD_FLAGS=\"${BLAST_FLAGS_TEXT}\"")
+  "BLAST_PROJECT_VERSION=\"${PROJECT_VERSION}\";BLAST_BUILD_FLAGS=\"${BLAST_FLAGS_TEXT}\"")

@@ -10,8 +10,8 @@
 
 #include "io/run_directory.hpp"
 
-#ifndef BLAST_CODE_VERSION
-#define BLAST_CODE_VERSION "unknown"
+#ifndef BLAST_PROJECT_VERSION
+#define BLAST_PROJECT_VERSION "unknown"
 #endif
 #ifndef BLAST_BUILD_FLAGS
 #define BLAST_BUILD_FLAGS ""
@@ -19,7 +19,9 @@
 
 namespace blast {
 
-std::string code_version() { return BLAST_CODE_VERSION; }
+const char* git_revision();  // generated at build time (sim/io/git_revision.cmake)
+
+std::string code_version() { return std::string(BLAST_PROJECT_VERSION) + "-" + git_revision(); }
 
 std::string build_description() {
   std::ostringstream out;
