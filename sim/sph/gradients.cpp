@@ -18,10 +18,11 @@ void compute_gradients(ParticleArrays& p, const NeighbourList& list) {
     const double rho_i = rho[i], p_i = pr[i], vx_i = vx[i], vy_i = vy[i];
     double rx = 0.0, ry = 0.0, px = 0.0, py = 0.0;
     double uxx = 0.0, uxy = 0.0, uyx = 0.0, uyy = 0.0, div = 0.0;
-    const std::uint32_t begin = list.offset[i], end = list.offset[i + 1];
+    const std::uint32_t* neighbours = index + list.offset[i];
+    const std::size_t count_i = list.offset[i + 1] - list.offset[i];
 #pragma omp simd reduction(+ : rx, ry, px, py, uxx, uxy, uyx, uyy, div)
-    for (std::uint32_t n = begin; n < end; ++n) {
-      const std::uint32_t j = index[n];
+    for (std::size_t n = 0; n < count_i; ++n) {
+      const std::uint32_t j = neighbours[n];
       const double dx = xi - x[j], dy = yi - y[j];  // x_ij
       const double f = Kernel::eval(dx * dx + dy * dy, inv_h).f;
       const double gx = dx * f, gy = dy * f;  // grad_i W(r_ij, h_i)
