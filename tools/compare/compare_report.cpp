@@ -80,7 +80,7 @@ std::string errors_csv(const Compare& compare, const CompareData& data) {
     const double ref_p = value_at(data.reference_peak, t);
     for (const MethodData& m : data.methods) {
       const double r = value_at(m.shock_radius, t), p = value_at(m.peak_density, t);
-      const bool gone = shock_gone(m, t);  // errors left empty
+      const bool gone = shock_left_domain(t, r);  // errors left empty
       out << number(t, "%.17g") << "," << method_name(m.run->method) << "," << number(r) << ","
           << number(ref_r) << "," << (gone ? "" : number(relative_error(r, ref_r))) << ","
           << number(p) << "," << number(ref_p) << ","
