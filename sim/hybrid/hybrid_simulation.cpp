@@ -197,8 +197,11 @@ bool HybridSimulation::streams_in(int i, int j, int side) const {
 // beyond the side is laid only where the gas leaves (lay_outflow_ring) - so the gas drained
 // away from the side: in Toro's test 5 (inflow at Mach 1.9 at x = 1) the cells at the inflow end
 // fell to density 1.1 instead of 5.99 and the tube's mass balance through its ends was 13 % off;
-// with the side held, 6.0 and 2.9e-7. In Sod's tube with the rarefaction out through x = 0 the
-// end cell held 0.45 instead of the exact 0.651 (0.65 now).
+// with the side held, 6.0 and 2.9e-7. In Sod's tube with the rarefaction out through x = 0
+// (t = 0.5, coarse cells 0.02) the end cell held 0.45 instead of the exact 0.651 and the tube's
+// L1 density error was 6.3e-2; now 0.65 and 3.4e-2, but the cells just inside the held ones
+// (0.04 < x < 0.12) are 10-19 % above the exact rarefaction: the upstream edge of the SPH
+// region, not the side, and the coarse FVM alone is within 3 % there.
 void HybridSimulation::hold_inflow_sides(std::vector<std::int8_t>& region) const {
   const GridGeometry& g = fvm_.geometry();
   const int depth = params_.boundary_width;
