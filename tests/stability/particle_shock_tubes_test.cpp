@@ -198,6 +198,60 @@ TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coars
   }
 }
 
+namespace {
+
+/// After every step: the largest number of SPH-active cells within `depth` cells of the end
+/// x = 1 (the last columns of the grid).
+class ActiveAtEnd final : public Observer {
+ public:
+  explicit ActiveAtEnd(int depth) : depth_(depth) {}
+  [[nodiscard]] std::string name() const override { return "active cells at the end"; }
+  void on_step(const RunView& view) override {
+    const auto& hybrid = dynamic_cast<const HybridSimulation&>(view.simulation);
+    const GridGeometry& g = hybrid.fvm().geometry();
+    int active = 0, region = 0;
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const auto cell = static_cast<CellRegion>(
+            hybrid.cell_regions()[static_cast<std::size_t>(j) * g.nx + i]);
+        if (i >= g.nx - depth_ && cell == CellRegion::sph_active) ++active;
+        if (i >= g.nx - depth_ && cell != CellRegion::fvm_only) ++region;
+      }
+    }
+    most_active = std::max(most_active, active);
+    most_region = std::max(most_region, region);
+  }
+  int depth_;
+  int most_active = 0, most_region = 0;
+};
+
+}  // namespace
+
+// Toro's test 5 streams in through x = 1 at Mach 1.9, and its right shock (speed 12.25) comes
+// within 0.07 of that end by t = 0.035: the SPH region reaches the end, but its active particles
+// are held boundary_width cells off it (HybridSimulation::hold_inflow_sides), so that the FVM's
+// inflow feeds the region through the frozen boundary particles laid there. Before, the active
+// particles sat at the side with nothing upstream and the gas drained away (end cells at density
+// 1.2 for 5.99, the balance through the ends 13 % off; the regression bounds above).
+TEST_CASE("the hybrid keeps its active particles off a side the gas streams in through",
+          "[stability][hybrid]") {
+  const Scene scene = particle_tube(k_toro[4], Method::hybrid, true);
+  HybridSimulation simulation(scene);
+  std::vector<std::unique_ptr<Observer>> observers;
+  observers.push_back(std::make_unique<ActiveAtEnd>(scene.hybrid.boundary_width));
+  const auto& watch = static_cast<const ActiveAtEnd&>(*observers.back());
+  const RunSummary summary = run_simulation(scene, simulation, observers);
+  REQUIRE(summary.outcome.completed);
+  CHECK(watch.most_region > 0);   // the SPH region did reach the end
+  CHECK(watch.most_active == 0);  // but only as boundary cells
+  // The end cells hold the inflow state (density 5.99242), as the FVM alone does.
+  const GridView grid = *simulation.grid();
+  const GridGeometry& g = *grid.geometry;
+  for (int j = 0; j < g.ny; ++j) {
+    CHECK(grid.conserved->density[g.index(g.nx - 1, j)] == Approx(5.99242).epsilon(0.01));
+  }
+}
+
 TEST_CASE("SPH on LeBlanc's shock tube", "[stability][sph]") {
   // 900 particles: measured L1 1.05e-2 (the FVM's 5.1e-4 at 900 cells: SPH's contact and its
   // wall heating are far wider), momentum through the ends within 1.8e-4, energy 1.5e-6, mass
