@@ -12,18 +12,16 @@
 #include "hybrid/coupling_regions.hpp"
 #include "hybrid/grid_transfer.hpp"
 #include "hybrid/injection_map.hpp"
+#include "hybrid/region_codes.hpp"
 #include "run/fvm_simulation.hpp"
 #include "sph/mass_splitting.hpp"
 #include "sph/sph_simulation.hpp"
 
 namespace blast {
-namespace {
 
-constexpr auto kActive = static_cast<std::int8_t>(ParticleRegion::active);
-constexpr auto kBoundary = static_cast<std::int8_t>(ParticleRegion::boundary);
-constexpr auto kInjected = static_cast<std::int8_t>(ParticleRegion::injected);
-constexpr auto kCellFvm = static_cast<std::int8_t>(CellRegion::fvm_only);
-constexpr auto kCellActive = static_cast<std::int8_t>(CellRegion::sph_active);
+using namespace hybrid_codes;
+
+namespace {
 
 /// A sub-cycle that needs more SPH steps than this is reported as a failure, not waited for.
 constexpr long kMaxSubSteps = 100000;
@@ -359,167 +357,6 @@ void HybridSimulation::sub_cycle(double dt) {
       return;
     }
   }
-}
-
-// Step 7: particles -> SPH-active cells.
-void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
-  if (!sph_ || sph_->real_count() == 0) return;
-  const GridGeometry& g = fvm_.geometry();
-  const sph::ParticleArrays& p = sph_->particles();
-  const bool conservative = params_.deposit == HybridDeposit::conservative;
-  // Conservative deposits take every particle, so that the active cells next to the boundary
-  // ring see full tent weights; Eq. 24 averages the active particles only, as the paper does.
-  std::vector<double> x, y, vx, vy, rho, pr, m, e;
-  const GridGeometry& grid = fvm_.geometry();
-  const double x_max = grid.x_min + grid.nx * grid.dx, y_max = grid.y_min + grid.ny * grid.dy;
-  for (std::size_t n = 0; n < sph_->real_count(); ++n) {
-    if (!conservative && p.region[n] == kBoundary) continue;
-    // The ring beyond an outflow side (lay_outflow_ring) is not the gas of any cell.
-    const bool outside =
-        p.x[n] < grid.x_min || p.x[n] > x_max || p.y[n] < grid.y_min || p.y[n] > y_max;
-    if (outside) continue;
-    x.push_back(p.x[n]), y.push_back(p.y[n]), vx.push_back(p.vx[n]), vy.push_back(p.vy[n]);
-    rho.push_back(p.density[n]), pr.push_back(p.pressure[n]), m.push_back(p.mass[n]);
-    e.push_back(p.energy[n]);
-  }
-  const hybrid::Deposit d =
-      hybrid::deposit_particles(g,
-                                {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
-                                 pr.data(), m.data(), e.data()},
-                                sides_);
-
-  ConservedFields& u = fvm_.conserved();
-  // A cell takes the particles' values where their tent weights reach it (the weights of one
-  // particle sum to 1; a full lattice gives beta^2 per cell); cells the particles have left keep
-  // the FVM's values. Eq. 24's average needs a few particles (a quarter lattice). The
-  // conservative deposit is the particles' content wherever it lands, so two particles' worth
-  // of weight is enough: with the quarter lattice asked of it too, the blast centre's few hot
-  // particles put part of their energy in skipped cells, the budget saw it as missing (0.3 % of
-  // the region's energy per step in the hybrid Sedov test, 3 % at times) and the correction
-  // pulled the shock back towards the coarse grid's. Hybrid Sedov radius (tests/hybrid), by the
-  // weight asked: 4 (a quarter lattice) -3.2 %, 3 -3.0 %, 2 -2.6 %, 1 -1.9 %; but at 1 the
-  // near-vacuum cells of Toro's test 2 and LeBlanc's tube take single particles' states (Toro 2
-  // L1 0.078 -> 0.139; LeBlanc non-physical at step 19), at 2 neither changes.
-  const double covered = conservative ? 2.0 : 0.25 * params_.beta * params_.beta;
-  std::vector<std::size_t> cells;  // grid index of each updated cell
-  std::vector<Conserved> fvm_state, sph_state;
-  for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
-      if (region[c] != kCellActive || d.weight[c] < covered) continue;
-      const std::size_t k = g.index(i, j);
-      cells.push_back(k);
-      fvm_state.push_back({u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
-      if (conservative) {
-        sph_state.push_back({d.mass[c], d.momentum_x[c], d.momentum_y[c], d.energy[c]});
-      } else {
-        const double w = d.weight[c];
-        sph_state.push_back(fvm_.gas().to_conserved(
-            {d.density[c] / w, d.velocity_x[c] / w, d.velocity_y[c] / w, d.pressure[c] / w}));
-      }
-    }
-  }
-  std::vector<Conserved> updated = sph_state;
-  if (conservative) match_fvm_budget(fvm_state, sph_state, updated);
-  for (std::size_t n = 0; n < cells.size(); ++n) {
-    const std::size_t k = cells[n];
-    u.density[k] = updated[n].density;
-    u.momentum_x[k] = updated[n].momentum_x;
-    u.momentum_y[k] = updated[n].momentum_y;
-    u.energy[k] = updated[n].energy;
-  }
-  if (conservative) correct_active_particles(cells, sph_state, updated);
-}
-
-// The SPH and FVM totals of the active region differ a little every step (the FVM's fluxes
-// through the region's edge are the conservation law's word; SPH gives the shape inside). The
-// difference of each conserved quantity is given back to the cells where the SPH value differs
-// from the FVM's in the needed direction, in proportion to that difference: every cell ends
-// between its SPH and its FVM value (so density and energy stay positive), cells where the two
-// agree (the quiet gas) are not touched, and the totals equal the FVM's to round-off. (A uniform
-// rescaling of the region instead changes the quiet gas a little and the normalised flags see
-// it: the SPH region then spread over a whole Sedov box.)
-void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
-                                        const std::vector<Conserved>& sph_state,
-                                        std::vector<Conserved>& updated) {
-  // A reflecting side is a mirror: the gas beyond it is this gas mirrored, its momentum normal
-  // to the side the opposite, so the budget of the mirror-extended domain for that component
-  // is zero and nothing is given back. Corrected on a quadrant's own cells, the x-momentum
-  // budget (which the full domain's mirror quadrants cancel) pushed its gas away from the full
-  // run's: 7.1e-3 after five steps of seed-blast with the conservative deposit; the full run
-  // itself, mirror-symmetric, has a zero x-momentum budget to round-off.
-  const bool mirrored_x = sides_.reflect_x_low || sides_.reflect_x_high;
-  const bool mirrored_y = sides_.reflect_y_low || sides_.reflect_y_high;
-  for (double Conserved::*q :
-       {&Conserved::density, &Conserved::momentum_x, &Conserved::momentum_y, &Conserved::energy}) {
-    if ((q == &Conserved::momentum_x && mirrored_x) ||
-        (q == &Conserved::momentum_y && mirrored_y)) {
-      continue;
-    }
-    double missing = 0.0, excess = 0.0, deficit = 0.0;  // missing = FVM - SPH total
-    for (std::size_t n = 0; n < fvm_state.size(); ++n) {
-      const double difference = fvm_state[n].*q - sph_state[n].*q;
-      missing += difference;
-      (difference > 0.0 ? deficit : excess) += std::abs(difference);
-    }
-    const double pool = missing > 0.0 ? deficit : excess;
-    if (missing == 0.0 || !(pool > 0.0)) continue;
-    const double share = missing / pool;  // |share| <= 1: no cell overshoots its FVM value
-    for (std::size_t n = 0; n < fvm_state.size(); ++n) {
-      const double difference = fvm_state[n].*q - sph_state[n].*q;
-      if ((missing > 0.0) == (difference > 0.0)) updated[n].*q += share * std::abs(difference);
-    }
-    if (q == &Conserved::density) {
-      counters_.largest_mass_correction =
-          std::max(counters_.largest_mass_correction, std::abs(missing) / (pool + 1e-300));
-    } else if (q == &Conserved::energy) {
-      counters_.largest_energy_correction =
-          std::max(counters_.largest_energy_correction, std::abs(missing) / (pool + 1e-300));
-    }
-  }
-}
-
-// The same correction on the active particles, cell by cell (each particle takes its cell's
-// change of mass, velocity and specific internal energy): without it SPH keeps its own totals,
-// the grid is corrected again every step and the two drift apart (measured in hybrid Sod: the
-// correction grew 0.03 % a step, to 4 % by t = 0.1).
-void HybridSimulation::correct_active_particles(const std::vector<std::size_t>& cells,
-                                                const std::vector<Conserved>& before,
-                                                const std::vector<Conserved>& after) {
-  const GridGeometry& g = fvm_.geometry();
-  struct Change {
-    double mass_factor = 1.0, shift_x = 0.0, shift_y = 0.0, energy_factor = 1.0;
-  };
-  std::vector<Change> change(static_cast<std::size_t>(g.nx) * g.ny);
-  const auto internal = [](const Conserved& c) {
-    return (c.energy -
-            0.5 * (c.momentum_x * c.momentum_x + c.momentum_y * c.momentum_y) / c.density) /
-           c.density;
-  };
-  for (std::size_t n = 0; n < cells.size(); ++n) {
-    const int i = static_cast<int>(cells[n] % static_cast<std::size_t>(g.stride())) - g.ghost_cells;
-    const int j = static_cast<int>(cells[n] / static_cast<std::size_t>(g.stride())) - g.ghost_cells;
-    Change& c = change[static_cast<std::size_t>(j) * g.nx + i];
-    const Conserved& b = before[n];
-    const Conserved& a = after[n];
-    c.mass_factor = a.density / b.density;
-    c.shift_x = a.momentum_x / a.density - b.momentum_x / b.density;
-    c.shift_y = a.momentum_y / a.density - b.momentum_y / b.density;
-    const double e_before = internal(b), e_after = internal(a);
-    if (e_before > 0.0 && e_after > 0.0) c.energy_factor = e_after / e_before;
-  }
-  sph::ParticleArrays& p = sph_->edit_particles();
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (p.region[n] == kBoundary) continue;
-    const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
-    if (cell < 0) continue;
-    const Change& c = change[static_cast<std::size_t>(cell)];
-    p.mass[n] *= c.mass_factor;
-    p.vx[n] += c.shift_x;
-    p.vy[n] += c.shift_y;
-    p.energy[n] *= c.energy_factor;
-  }
-  sph_->refresh();
 }
 
 void HybridSimulation::advance(double dt) {

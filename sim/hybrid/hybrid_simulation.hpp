@@ -11,7 +11,8 @@
 //      (Eq. 23); its particles are frozen (they drift with their velocity, see
 //      update_particles());
 //   6. SPH sub-cycles with its own CFL step until it reaches the FVM time (last step clipped);
-//   7. the particles give their state back to the SPH-active cells (Eq. 24, or conservatively);
+//   7. the particles give their state back to the SPH-active cells (Eq. 24, or conservatively;
+//      hybrid_deposit.cpp);
 //   8. the cells' conserved variables are the new state; ghost cells are refilled next step.
 // The FVM grid is the state of record: totals() are the grid's.
 #pragma once
