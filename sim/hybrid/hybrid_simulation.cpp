@@ -207,16 +207,21 @@ void HybridSimulation::hold_inflow_sides(std::vector<std::int8_t>& region) const
     std::int8_t& cell = region[static_cast<std::size_t>(j) * g.nx + i];
     if (cell == kCellActive) cell = static_cast<std::int8_t>(CellRegion::sph_boundary);
   };
+  const int across_x = std::min(depth, g.nx), across_y = std::min(depth, g.ny);
   for (int j = 0; j < g.ny; ++j) {
-    for (int k = 0; k < std::min(depth, g.nx); ++k) {
-      if (sides_.open(0) && streams_in(0, j, 0)) hold(k, j);
-      if (sides_.open(1) && streams_in(g.nx - 1, j, 1)) hold(g.nx - 1 - k, j);
+    if (sides_.open(0) && streams_in(0, j, 0)) {
+      for (int k = 0; k < across_x; ++k) hold(k, j);
+    }
+    if (sides_.open(1) && streams_in(g.nx - 1, j, 1)) {
+      for (int k = 0; k < across_x; ++k) hold(g.nx - 1 - k, j);
     }
   }
   for (int i = 0; i < g.nx; ++i) {
-    for (int k = 0; k < std::min(depth, g.ny); ++k) {
-      if (sides_.open(2) && streams_in(i, 0, 2)) hold(i, k);
-      if (sides_.open(3) && streams_in(i, g.ny - 1, 3)) hold(i, g.ny - 1 - k);
+    if (sides_.open(2) && streams_in(i, 0, 2)) {
+      for (int k = 0; k < across_y; ++k) hold(i, k);
+    }
+    if (sides_.open(3) && streams_in(i, g.ny - 1, 3)) {
+      for (int k = 0; k < across_y; ++k) hold(i, g.ny - 1 - k);
     }
   }
 }
