@@ -172,6 +172,8 @@ void HybridSimulation::correct_active_particles(const std::vector<std::size_t>& 
     p.vy[n] += c.shift_y;
     p.energy[n] *= c.energy_factor;
   }
+  // This closes the last sub-step too (sub_cycle() leaves it at AfterStep::walls_only): h,
+  // lists, densities and pressures at the particles' positions and corrected masses.
   sph_->refresh();
 }
 

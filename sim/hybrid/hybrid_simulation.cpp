@@ -2,6 +2,7 @@
 #include "hybrid/hybrid_simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -151,7 +152,8 @@ HybridSimulation::HybridSimulation(const Scene& scene)
                                              IdealGas{scene.gamma}, scene.sph);
     sph_->set_coupled(true);
   }
-  counters_.peak_particles = particle_count();
+  initial_particles_ = particle_count();
+  counters_.peak_particles = initial_particles_;
 }
 
 HybridSimulation::~HybridSimulation() = default;
@@ -294,6 +296,10 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
                                              scene_.sph);
     sph_->set_coupled(true);
   } else if (sph_ && p.size() > 0) {
+    // With a pilot density: the particles kept from the deposit's refresh already have one,
+    // but without this one for the injected and the former ring particles (h of their
+    // lattice) the hybrid LeBlanc tube went non-physical at step 24, and seed-blast's quadrant
+    // left the full domain's by 1.4e-7 in five steps (1e-10 with it).
     sph_->refresh();
   }
   counters_.peak_particles = std::max(counters_.peak_particles, particle_count());
@@ -354,7 +360,12 @@ void HybridSimulation::sub_cycle(double dt) {
     }
     const bool last = elapsed + step >= dt * (1.0 - 1e-12);
     if (last) step = dt - elapsed;
-    sph_->advance(step);
+    // The conservative deposit (step 7) reads the particles' masses, velocities and energies,
+    // then corrects them and refreshes the particles (a pilot density, h, lists, densities):
+    // the closing of the last sub-step would be redone there. So that step only moves them.
+    sph_->advance(step, last && params_.deposit == HybridDeposit::conservative
+                            ? sph::AfterStep::walls_only
+                            : sph::AfterStep::prepared);
     elapsed = last ? dt : elapsed + step;
     ++counters_.sub_steps;
     if (++steps > kMaxSubSteps) {
@@ -365,14 +376,44 @@ void HybridSimulation::sub_cycle(double dt) {
 }
 
 void HybridSimulation::advance(double dt) {
+  auto clock = std::chrono::steady_clock::now();
+  // Adds the time since the last lap to `total`.
+  const auto lap = [&clock](double& total) {
+    const auto now = std::chrono::steady_clock::now();
+    total += std::chrono::duration<double>(now - clock).count();
+    clock = now;
+  };
   fvm_.advance(dt);  // 1
   fvm_.update_primitives();
+  lap(step_times_.fvm);
   const std::vector<std::int8_t> new_region = current_regions();  // 2, 3
-  update_particles(new_region);                                   // 4, 5
+  lap(step_times_.regions);
+  update_particles(new_region);  // 4, 5
   region_ = new_region;
-  sub_cycle(dt);          // 6
-  deposit(region_);       // 7
+  lap(step_times_.particles);
+  sub_cycle(dt);  // 6
+  lap(step_times_.sub_cycle);
+  deposit(region_);  // 7
+  lap(step_times_.deposit);
   ++counters_.fvm_steps;  // 8: conserved cells are the state
+}
+
+std::vector<std::pair<std::string, double>> HybridSimulation::step_phases() const {
+  std::vector<std::pair<std::string, double>> phases{
+      {"1 fvm step", step_times_.fvm},
+      {"2-3 flags and regions", step_times_.regions},
+      {"4-5 injection, removal, FVM -> SPH (with a refresh of the particles)",
+       step_times_.particles},
+      {"6 SPH sub-steps", step_times_.sub_cycle},
+      {"7 deposit SPH -> FVM (with a refresh of the particles)", step_times_.deposit}};
+  // The SPH solver's stages over 4-7: the refreshes are the closing stages of a step (walls
+  // and sort to summation density).
+  if (sph_) {
+    for (auto& stage : sph_->stage_times().named("sph in 4-7: ")) {
+      phases.push_back(std::move(stage));
+    }
+  }
+  return phases;
 }
 
 std::optional<std::string> HybridSimulation::health_problem() const {
@@ -415,7 +456,7 @@ std::vector<PlanItem> HybridSimulation::plan() const {
   grid << g.nx << " x " << g.ny << " coarse cells of " << g.dx << ", " << g.ghost_cells
        << " ghost cells";
   sph << "GSPH particles of spacing " << spacing_ << " (beta " << params_.beta << "), "
-      << particle_count() << " at the start";
+      << initial_particles_ << " at the start";
   coupling << (params_.threshold_mode == HybridThresholdMode::absolute ? "absolute" : "normalised")
            << " thresholds (rho " << params_.density_threshold << ", v "
            << params_.velocity_threshold << ", p " << params_.pressure_threshold

@@ -59,6 +59,7 @@ class HybridSimulation final : public Simulation {
   [[nodiscard]] std::optional<ParticleView> particles() const override;
   [[nodiscard]] std::vector<PlanItem> plan() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> step_phases() const override;
   /// A restart from a saved state (grid, cell regions, particles); the counters start afresh.
   void restore(const StateSnapshot& snapshot) override;
 
@@ -92,7 +93,13 @@ class HybridSimulation final : public Simulation {
   std::vector<std::int8_t> region_;       ///< CellRegion per interior cell, [ny][nx]
   std::unique_ptr<sph::GsphSolver> sph_;  ///< absent until the first particle exists
   std::int64_t next_id_ = 0;
+  std::size_t initial_particles_ = 0;  ///< laid by the constructor, for the plan
   HybridCounters counters_;
+  /// Seconds inside advance() by step of the algorithm (the numbers of advance()'s comments).
+  struct StepTimes {
+    double fvm = 0.0, regions = 0.0, particles = 0.0, sub_cycle = 0.0, deposit = 0.0;
+  };
+  StepTimes step_times_;
   std::string sub_cycle_problem_;
 };
 

@@ -86,9 +86,17 @@ void RunLog::on_finish(const RunView& view, const RunOutcome& outcome) {
       << "wall time    " << view.wall_seconds << " s\n";
   if (!outcome.failure.empty()) out << "failure      " << outcome.failure << "\n";
   out << "wall time by phase\n";
+  const auto percent = [&](double seconds) {
+    return view.wall_seconds > 0.0 ? 100.0 * seconds / view.wall_seconds : 0.0;
+  };
+  const std::string step_phase = view.simulation.method_name() + " step";
   for (const auto& [phase, seconds] : outcome.phase_seconds) {
-    out << "  " << phase << ": " << seconds << " s ("
-        << (view.wall_seconds > 0.0 ? 100.0 * seconds / view.wall_seconds : 0.0) << "%)\n";
+    out << "  " << phase << ": " << seconds << " s (" << percent(seconds) << "%)\n";
+    if (phase != step_phase) continue;
+    // Inside the step, as the method times it (per-phase timers, user-asks.md item 11).
+    for (const auto& [part, part_seconds] : view.simulation.step_phases()) {
+      out << "    " << part << ": " << part_seconds << " s (" << percent(part_seconds) << "%)\n";
+    }
   }
   out << "counters\n";
   for (const auto& [what, value] : view.simulation.counters()) {

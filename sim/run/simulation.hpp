@@ -101,6 +101,12 @@ class Simulation {
   [[nodiscard]] virtual std::vector<PlanItem> plan() const = 0;
   /// Method-specific counters for the log (e.g. positivity fallbacks), as "name value" lines.
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> counters() const = 0;
+  /// Where the time inside advance() went, in seconds by part, for the log ("fvm step",
+  /// "sph: forces", ...): the breakdown of the run loop's "<method> step" phase. Empty when
+  /// the method keeps none.
+  [[nodiscard]] virtual std::vector<std::pair<std::string, double>> step_phases() const {
+    return {};
+  }
   /// What happened to the method's set-up since the run began (e.g. "domain grown to ..."), one
   /// line each, oldest first; the run log writes them.
   [[nodiscard]] virtual const std::vector<std::string>& events() const {

@@ -76,12 +76,12 @@ void GsphSolver::refresh() {
   with_kernel(params_.kernel, [&](auto kernel) { prepare<decltype(kernel)>(); });
 }
 
-void GsphSolver::advance(double dt) {
-  with_kernel(params_.kernel, [&](auto kernel) { step<decltype(kernel)>(dt); });
+void GsphSolver::advance(double dt, AfterStep after) {
+  with_kernel(params_.kernel, [&](auto kernel) { step<decltype(kernel)>(dt, after); });
 }
 
 template <class Kernel>
-void GsphSolver::step(double dt) {
+void GsphSolver::step(double dt, AfterStep after) {
   double clock = omp_get_wtime();
   compute_gradients<Kernel>(particles_, neighbours_);
   ghosts_.copy_gradients(particles_);
@@ -104,7 +104,13 @@ void GsphSolver::step(double dt) {
   integrate(dt);
   lap(times_.update, clock);
   ++counters_.steps;
-  prepare<Kernel>();
+  if (after == AfterStep::prepared) {
+    prepare<Kernel>();
+    return;
+  }
+  particles_.resize(real_);  // drop the ghosts: refresh() rebuilds them
+  apply_walls();
+  lap(times_.walls_and_sort, clock);
 }
 
 void GsphSolver::integrate(double dt) {

@@ -25,6 +25,9 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "eos/ideal_gas.hpp"
 #include "sph/cell_list.hpp"
@@ -44,6 +47,17 @@ struct StageTimes {
     return walls_and_sort + ghosts + smoothing_length + neighbours + density + gradients + forces +
            update;
   }
+  /// The stages as (prefix + name, seconds), in the order of the step, for the run log.
+  [[nodiscard]] std::vector<std::pair<std::string, double>> named(const std::string& prefix) const {
+    return {{prefix + "walls and sort", walls_and_sort},
+            {prefix + "ghosts", ghosts},
+            {prefix + "smoothing lengths (pilot density)", smoothing_length},
+            {prefix + "neighbour lists", neighbours},
+            {prefix + "summation density", density},
+            {prefix + "gradients", gradients},
+            {prefix + "forces (pairs, Riemann problems)", forces},
+            {prefix + "update", update}};
+  }
 };
 
 struct SolverCounters {
@@ -53,6 +67,18 @@ struct SolverCounters {
   long removed = 0;                   ///< active particles that left through an outflow side
 };
 
+/// What advance() leaves behind.
+enum class AfterStep {
+  /// The state consistent at the new positions: ghosts, h, neighbours, density, EOS (steps 4-6
+  /// of the header).
+  prepared,
+  /// Only moved and walls applied (step 4): h, density, pressure, sound speed and the lists
+  /// are those before the step. For a coupling that edits the particles next and refresh()es
+  /// them anyway (the hybrid's conservative deposit): the closing step 5-6 it would throw away
+  /// is not done. Only positions, velocities, masses and energies may be read before refresh().
+  walls_only,
+};
+
 class GsphSolver {
  public:
   /// `particles` holds real particles only (active and frozen). Computes h, rho, p, c.
@@ -60,14 +86,15 @@ class GsphSolver {
 
   /// cfl min(h / c) over the active particles.
   [[nodiscard]] double stable_time_step() const;
-  void advance(double dt);
+  void advance(double dt, AfterStep after = AfterStep::prepared);
 
   [[nodiscard]] const ParticleArrays& particles() const { return particles_; }
   /// The real particles (ghosts dropped) for a coupling that injects, removes or resets them
   /// (the hybrid); call refresh() before the next stable_time_step() or advance().
   [[nodiscard]] ParticleArrays& edit_particles();
-  /// After edit_particles(): every array has the new particle count; recomputes ghosts, h,
-  /// neighbours, density and the EOS at the current positions.
+  /// After edit_particles() (or advance(dt, AfterStep::walls_only)): every array has the new
+  /// particle count; recomputes ghosts, h, neighbours, density and the EOS at the current
+  /// positions.
   void refresh();
   /// Moves the walls (a growing domain); call refresh() before the next step.
   void set_box(const Box& box) { box_ = box; }
@@ -97,7 +124,7 @@ class GsphSolver {
   template <class Kernel>
   void update_neighbours_and_density();
   template <class Kernel>
-  void step(double dt);
+  void step(double dt, AfterStep after);
   void apply_walls();
   void sort_spatially();
   void integrate(double dt);

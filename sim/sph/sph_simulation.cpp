@@ -234,6 +234,10 @@ std::vector<PlanItem> SphSimulation::plan() const {
   return items;
 }
 
+std::vector<std::pair<std::string, double>> SphSimulation::step_phases() const {
+  return solver_->stage_times().named("");
+}
+
 std::vector<std::pair<std::string, double>> SphSimulation::counters() const {
   const sph::SolverCounters& c = solver_->counters();
   std::vector<std::pair<std::string, double>> list{

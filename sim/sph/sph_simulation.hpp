@@ -37,6 +37,7 @@ class SphSimulation final : public Simulation {
   [[nodiscard]] std::optional<ParticleView> particles() const override;
   [[nodiscard]] std::vector<PlanItem> plan() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> counters() const override;
+  [[nodiscard]] std::vector<std::pair<std::string, double>> step_phases() const override;
   /// One line per growth of the domain.
   [[nodiscard]] const std::vector<std::string>& events() const override { return events_; }
   /// The saved particles replace the lattice's (restart): ids, positions, velocities, masses,

@@ -39,6 +39,22 @@ TEST_CASE("blast run writes the run directory", "[cli]") {
   CHECK_THAT(probes, Catch::Contains("\n0.20000000000000001,"));
 }
 
+TEST_CASE("the run log breaks the hybrid's step down by part of the algorithm", "[cli]") {
+  const fs::path out = fresh_directory("phases");
+  const BlastResult r =
+      run_blast("run scenes/sod-hybrid.toml --quiet --set time.end=0.01 --output " + out.string());
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string log = read(out / "sod-hybrid" / "log.txt");
+  INFO(log);
+  for (const char* part : {"  hybrid step: ", "    1 fvm step: ", "    2-3 flags and regions: ",
+                           "    4-5 injection, removal", "    6 SPH sub-steps: ",
+                           "    7 deposit SPH -> FVM", "    sph in 4-7: smoothing lengths",
+                           "    sph in 4-7: forces"}) {
+    CHECK_THAT(log, Catch::Contains(part));
+  }
+}
+
 TEST_CASE("blast run --plan prints the assembled run and writes nothing", "[cli]") {
   const fs::path out = fresh_directory("plan");
   const BlastResult r = run_blast("run scenes/sedov.toml --plan --output " + out.string());
