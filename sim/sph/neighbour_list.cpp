@@ -45,27 +45,38 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
                           NeighbourScratch& scratch) {
   const long points = static_cast<long>(cells.size());
   const long count = static_cast<long>(owners);
+  const bool parallel = points >= kParallelPairLoops;
 
   // 1. Every point's gather list (ghosts too: a ghost of large h can reach a real particle), in
-  //    one search: each thread gathers a contiguous range of points into its own buffer and
-  //    counts; the buffers are then copied into place (a range's lists are contiguous).
+  //    one search: the threads take chunks of points as they come (the cost of a point varies
+  //    with its h along the sorted order: with the halves of a static split, the hybrid 1 kt
+  //    blast's gathers ran 1.5x faster on two threads than on one) into their own buffers and
+  //    count; the chunks are then copied into place, so the lists do not depend on who
+  //    gathered what.
   NeighbourList& own = scratch.own;
   own.offset.assign(static_cast<std::size_t>(points) + 1, 0);
+  constexpr long kChunk = 256;
+  const long chunks = (points + kChunk - 1) / kChunk;
+  scratch.chunk_thread.resize(static_cast<std::size_t>(chunks));
+  scratch.chunk_start.resize(static_cast<std::size_t>(chunks));
   auto& gathered = scratch.gathered;
-#pragma omp parallel if (points >= kParallelPairLoops)
+#pragma omp parallel if (parallel)
   {
 #pragma omp single
     gathered.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    std::vector<std::uint32_t>& mine = gathered[static_cast<std::size_t>(omp_get_thread_num())];
+    const auto thread = static_cast<std::uint32_t>(omp_get_thread_num());
+    std::vector<std::uint32_t>& mine = gathered[thread];
     mine.clear();
-    long first = points, last = 0;
-#pragma omp for schedule(static) nowait
-    for (long a = 0; a < points; ++a) {
-      first = std::min(first, a), last = a + 1;
-      const std::size_t before = mine.size();
-      gather(cells, x[a], y[a], h[a], support, static_cast<std::uint32_t>(a), mine);
-      own.offset[static_cast<std::size_t>(a) + 1] =
-          static_cast<std::uint32_t>(mine.size() - before);
+#pragma omp for schedule(dynamic, 1) nowait
+    for (long c = 0; c < chunks; ++c) {
+      scratch.chunk_thread[static_cast<std::size_t>(c)] = thread;
+      scratch.chunk_start[static_cast<std::size_t>(c)] = mine.size();
+      for (long a = c * kChunk; a < std::min(points, (c + 1) * kChunk); ++a) {
+        const std::size_t before = mine.size();
+        gather(cells, x[a], y[a], h[a], support, static_cast<std::uint32_t>(a), mine);
+        own.offset[static_cast<std::size_t>(a) + 1] =
+            static_cast<std::uint32_t>(mine.size() - before);
+      }
     }
 #pragma omp barrier
 #pragma omp single
@@ -73,17 +84,35 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
       for (long a = 0; a < points; ++a) own.offset[a + 1] += own.offset[a];
       own.index.resize(own.offset.back());
     }
-    if (first < last) std::copy(mine.begin(), mine.end(), own.index.begin() + own.offset[first]);
+#pragma omp for schedule(static)
+    for (long c = 0; c < chunks; ++c) {
+      const std::vector<std::uint32_t>& from =
+          gathered[scratch.chunk_thread[static_cast<std::size_t>(c)]];
+      const std::uint32_t first = own.offset[static_cast<std::size_t>(c * kChunk)];
+      const std::uint32_t last =
+          own.offset[static_cast<std::size_t>(std::min(points, (c + 1) * kChunk))];
+      const auto start =
+          from.begin() + static_cast<std::ptrdiff_t>(scratch.chunk_start[static_cast<std::size_t>(c)]);
+      std::copy(start, start + (last - first), own.index.begin() + first);
+    }
   }
 
-  // 2. Pairs (b, a) where a gathered owner b but b's own support does not reach a.
+  // 2. Pairs (b, a) where a gathered owner b but b's own support does not reach a; each thread
+  //    counts its pairs per owner.
   auto& reverse = scratch.reverse;
-#pragma omp parallel if (points >= kParallelPairLoops)
+  auto& extra = scratch.extra;
+#pragma omp parallel if (parallel)
   {
 #pragma omp single
-    reverse.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    auto& mine = reverse[static_cast<std::size_t>(omp_get_thread_num())];
+    {
+      reverse.resize(static_cast<std::size_t>(omp_get_num_threads()));
+      extra.resize(reverse.size());
+    }
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    auto& mine = reverse[thread];
     mine.clear();
+    std::vector<std::uint32_t>& counts = extra[thread];
+    counts.assign(owners, 0);
 #pragma omp for schedule(static, 512)
     for (long a = 0; a < points; ++a) {
       for (std::uint32_t n = own.offset[a]; n < own.offset[a + 1]; ++n) {
@@ -91,35 +120,46 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
         if (b >= owners) continue;
         const double dx = x[a] - x[b], dy = y[a] - y[b];
         const double reach = support * h[b];
-        if (!(dx * dx + dy * dy < reach * reach))
+        if (!(dx * dx + dy * dy < reach * reach)) {
           mine.emplace_back(b, static_cast<std::uint32_t>(a));
+          ++counts[b];
+        }
       }
     }
   }
 
-  // 3. Each owner's list: its gather list, then its reverse pairs.
-  std::vector<std::uint32_t>& extra = scratch.extra;
-  extra.assign(owners + 1, 0);
-  for (const auto& part : reverse) {
-    for (const auto& [b, a] : part) ++extra[b + 1];
-  }
+  // 3. Each owner's list: its gather list, then its reverse pairs, thread by thread (each
+  //    thread's in the order it found them, as a serial merge of the threads' lists would).
+  const std::size_t threads = reverse.size();
   list.offset.assign(owners + 1, 0);
   for (std::size_t i = 0; i < owners; ++i) {
-    list.offset[i + 1] = list.offset[i] + (own.offset[i + 1] - own.offset[i]) + extra[i + 1];
+    std::uint32_t reversed = 0;
+    for (std::size_t t = 0; t < threads; ++t) reversed += extra[t][i];
+    list.offset[i + 1] = list.offset[i] + (own.offset[i + 1] - own.offset[i]) + reversed;
   }
   list.index.resize(list.offset[owners]);
-#pragma omp parallel for schedule(static, 512) if (count >= kParallelSimpleLoops)
-  for (long i = 0; i < count; ++i) {
-    std::copy(own.index.begin() + own.offset[i], own.index.begin() + own.offset[i + 1],
-              list.index.begin() + list.offset[i]);
-  }
-  std::vector<std::uint32_t>& next = scratch.next;
-  next.resize(owners);
-  for (std::size_t i = 0; i < owners; ++i) {
-    next[i] = list.offset[i] + (own.offset[i + 1] - own.offset[i]);
-  }
-  for (const auto& part : reverse) {
-    for (const auto& [b, a] : part) list.index[next[b]++] = a;
+#pragma omp parallel if (parallel)
+  {
+    // Where each thread's reverse pairs of owner i start: after i's gather list and the
+    // earlier threads' pairs. (extra[t][i] becomes that position.)
+#pragma omp for schedule(static, 512)
+    for (long ii = 0; ii < count; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      std::copy(own.index.begin() + own.offset[i], own.index.begin() + own.offset[i + 1],
+                list.index.begin() + list.offset[i]);
+      std::uint32_t next = list.offset[i] + (own.offset[i + 1] - own.offset[i]);
+      for (std::size_t t = 0; t < threads; ++t) {
+        const std::uint32_t found = extra[t][i];
+        extra[t][i] = next;
+        next += found;
+      }
+    }
+    // Each part's pairs to their places (the positions of different parts never overlap).
+#pragma omp for schedule(static, 1)
+    for (long t = 0; t < static_cast<long>(threads); ++t) {
+      std::vector<std::uint32_t>& position = extra[static_cast<std::size_t>(t)];
+      for (const auto& [b, a] : reverse[static_cast<std::size_t>(t)]) list.index[position[b]++] = a;
+    }
   }
 }
 

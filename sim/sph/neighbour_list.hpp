@@ -27,7 +27,11 @@ struct NeighbourScratch {
   NeighbourList own;  ///< every point's gather list
   std::vector<std::vector<std::uint32_t>> gathered;  ///< per thread: its points' gather lists
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> reverse;  ///< per thread
-  std::vector<std::uint32_t> extra, next;
+  /// Per chunk of points: the thread that gathered it and where in that thread's buffer.
+  std::vector<std::uint32_t> chunk_thread;
+  std::vector<std::size_t> chunk_start;
+  /// Per thread, per owner: how many reverse pairs it found (then where they go).
+  std::vector<std::vector<std::uint32_t>> extra;
 };
 
 /// Lists for owners 0 .. owners - 1 among all points of `cells` (built on x, y, any cell size).
