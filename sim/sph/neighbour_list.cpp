@@ -65,7 +65,10 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
 #pragma omp single
     gathered.resize(static_cast<std::size_t>(omp_get_num_threads()));
     const auto thread = static_cast<std::uint32_t>(omp_get_thread_num());
-    std::vector<std::uint32_t>& mine = gathered[thread];
+    // The thread's buffer as a local while it grows: the threads' vector headers share a cache
+    // line in `gathered`, and every resize writes one (that false sharing made the gathers run
+    // slower on two threads than on one).
+    std::vector<std::uint32_t> mine = std::move(gathered[thread]);
     mine.clear();
 #pragma omp for schedule(dynamic, 1) nowait
     for (long c = 0; c < chunks; ++c) {
@@ -78,6 +81,7 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
             static_cast<std::uint32_t>(mine.size() - before);
       }
     }
+    gathered[thread] = std::move(mine);
 #pragma omp barrier
 #pragma omp single
     {
@@ -109,7 +113,7 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
       extra.resize(reverse.size());
     }
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-    auto& mine = reverse[thread];
+    auto mine = std::move(reverse[thread]);  // a local while it grows, as above
     mine.clear();
     std::vector<std::uint32_t>& counts = extra[thread];
     counts.assign(owners, 0);
@@ -126,6 +130,7 @@ void build_neighbour_list(const CellList& cells, const double* x, const double* 
         }
       }
     }
+    reverse[thread] = std::move(mine);
   }
 
   // 3. Each owner's list: its gather list, then its reverse pairs, thread by thread (each
