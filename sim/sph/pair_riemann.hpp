@@ -1,35 +1,34 @@
 // The exact star states of the GSPH pairs' Riemann problems, solved many at a time: the same
-// method as riemann/exact.cpp (Toro, 3rd ed., ch. 4: Newton-Raphson on f(p) = f_L + f_R + du,
-// eqs. 4.5-4.9 and 4.37, from the adaptive guess of sec. 9.5.1), with the same answer to about
-// 1e-12, but far cheaper:
-//   1. One Newton iteration is a dependent chain (a power, three divisions) of a few hundred
-//      cycles: solved one after another, the problems of a particle's pairs leave the core idle.
-//      A batch holds the problems of many pairs as a struct of arrays and iterates all of them
-//      together in branch-free SIMD loops (both branches of f_K are computed and one is
-//      selected; a converged problem keeps its pressure while the others go on), so the
-//      lanes and the independent problems fill the pipelines.
-//   2. A rarefaction side costs one power per iteration, not two: with beta = (gamma - 1) / (2
-//      gamma) and z = (p / p_K)^beta, f_K = 2 c_K / (gamma - 1) (z - 1) and, since -(gamma + 1) /
-//      (2 gamma) = beta - 1, f_K' = z (p_K / p) / (rho_K c_K). The power is exp(beta log(p / p_K))
-//      with the inline log and exp of fast_log.hpp and fast_exp.hpp, which vectorise.
-//   3. The side constants (c_K, A_K, B_K, 2 c_K / (gamma - 1), 1 / (rho_K c_K)) are computed once
-//      per problem, the gamma constants once per step.
-//   4. Most GSPH pairs are neighbours in smooth flow (94 % of sod-sph's), where PVRS is the guess
-//      and one Newton step meets the tolerance. So the guess's TRRS and TSRS (three powers, two
-//      roots) are computed only for the lanes that are not smooth, packed together. Measured
-//      with callgrind on sod-sph (22 steps): the solver 1.59e9 -> 1.18e9 instructions.
-//   5. The stopping rule uses the quadratic convergence: riemann/exact.cpp stops once a step
+// problem as riemann/exact.cpp (Toro, 3rd ed., ch. 4: the root of f(p) = f_L + f_R + du, eqs.
+// 4.5-4.9), with the same answer to about 1e-12, but far cheaper:
+//   1. The iteration runs on w = p^beta, beta = (gamma - 1) / (2 gamma), not on p. With
+//      q_K = p_K^-beta, the rarefaction branch (eq. 4.7) is linear in w:
+//      f_K = 2 c_K / (gamma - 1) (w q_K - 1); the shock branch (eq. 4.6) needs p = w^n,
+//      n = 2 gamma / (gamma - 1), which for gamma = 7/5 (n = 7) and 5/3 (n = 5) is a few
+//      multiplications. So a Newton step costs no power at all (it cost two, exp(beta log(p /
+//      p_K)) per side, 60 % of the solver), and the powers left are the two q_K of a problem.
+//      The two-rarefaction estimate (TRRS, sec. 9.4.1) is then free, w = (c_L + c_R - (gamma - 1)
+//      du / 2) / (c_L q_L + c_R q_R), and it is the start: exact for two rarefactions, and for
+//      weak waves of any kind within O(jump^3) (shock and isentrope agree to second order),
+//      where PVRS, the start before, was O(jump^2): one Newton step fewer for most neighbours.
+//      Where PVRS says a shock is strong (p_PVRS >= p_min and not smooth, sec. 9.5.1), the
+//      two-shock estimate TSRS starts instead (one power to make it a w). Other gammas take
+//      w^n = exp(n log w) (fast_log.hpp, fast_exp.hpp), one power per step.
+//   2. One Newton iteration is a dependent chain of a few tens of cycles: solved one after
+//      another, the problems of a particle's pairs leave the core idle. A batch holds the
+//      problems of many pairs as a struct of arrays and iterates all of them together in
+//      branch-free SIMD loops (both branches of f_K are computed and one is selected; a
+//      converged problem keeps its w while the others go on), so the lanes and the independent
+//      problems fill the pipelines. Every loop over lanes is contiguous and vectorises (AVX2):
+//      the lanes of a subset (strong-shock guesses, problems still iterating) are copied into
+//      packed arrays first, since a loop that stores through a list of lanes needs a scatter,
+//      which AVX2 lacks.
+//   3. The stopping rule uses the quadratic convergence: riemann/exact.cpp stops once a step
 //      changes p by less than 1e-12 (relative), which costs one more evaluation of f than
-//      needed; here a step below 1e-6 is the last (the next iterate's error is about its
-//      square), and u* (eq. 4.9) comes from the f_K and f_K' in hand, carried to that iterate
-//      linearly (newton_step). The answers stay within 1e-12 of exact.cpp's (a test checks 2e-12;
-//      measured 7.6e-13), and a step of bench_sph costs 10 % less.
-//   6. Every loop over lanes is contiguous and vectorises (AVX2): the lanes of a subset (rough
-//      guesses, problems still iterating) are copied into packed arrays first, since a loop
-//      that stores through a list of lanes needs a scatter, which AVX2 lacks; the log's
-//      exponent becomes a double without a 64-bit integer conversion (fast_log.hpp), and
-//      newton_step returns its results rather than writing through references. bench_sph
-//      (exact, 100k, one thread): 75k -> 105k particle-updates/s.
+//      needed; here a step that changes p by less than 1e-6 (n dw / w) is the last (the next
+//      iterate's error is about its square), and u* (eq. 4.9) comes from the f_K and their
+//      derivatives in hand, carried to that iterate linearly (newton_step). The answers stay
+//      within 1e-12 of exact.cpp's (a test checks 2e-12).
 // The rare problems outside this path - data that generate vacuum (eq. 4.40), a vacuum state, an
 // iteration that does not converge or leaves the finite numbers - go to exact_star_state, which
 // handles them explicitly (vacuum fronts, bisection). The FVM keeps calling exact_star_state
@@ -58,8 +57,10 @@ struct GammaConstants {
   double shock_a = 0.0;      ///< 2 / (gamma + 1): A_K = shock_a / rho_K (eq. 4.8)
   double shock_b = 0.0;      ///< (gamma - 1) / (gamma + 1): B_K = shock_b p_K
   double rarefaction = 0.0;  ///< 2 / (gamma - 1)
-  double beta = 0.0;         ///< (gamma - 1) / (2 gamma)
-  double inv_beta = 0.0;     ///< 2 gamma / (gamma - 1)
+  double beta = 0.0;         ///< (gamma - 1) / (2 gamma): w = p^beta
+  double inv_beta = 0.0;     ///< n = 2 gamma / (gamma - 1): p = w^n
+  /// n when it is 5 or 7 (gamma = 5/3, 7/5), for which w^n is a few multiplications; else 0.
+  int integer_exponent = 0;
 
   explicit GammaConstants(double g = 1.4)
       : gamma(g),
@@ -67,135 +68,161 @@ struct GammaConstants {
         shock_b((g - 1.0) / (g + 1.0)),
         rarefaction(2.0 / (g - 1.0)),
         beta((g - 1.0) / (2.0 * g)),
-        inv_beta(2.0 * g / (g - 1.0)) {}
+        inv_beta(2.0 * g / (g - 1.0)) {
+    for (int n : {5, 7}) {
+      if (std::abs(inv_beta - n) <= 1e-12 * n) integer_exponent = n;
+    }
+  }
 };
 
 namespace pair_riemann_detail {
 
-inline constexpr double kRelativeTolerance = 1e-12;  // as riemann/exact.cpp
-/// A Newton step below this (relative) leaves an error about its square: see newton_step.
+/// A Newton step that changes p by less than this (relative) leaves an error about its square:
+/// see newton_step.
 inline constexpr double kConvergedStep = 1e-6;
 inline constexpr int kMaxNewtonIterations = 100;
 /// Lane status: still iterating, converged, or handed to exact_star_state.
 inline constexpr double kIterating = 0.0, kConverged = 1.0, kFullSolver = 2.0;
 // The lane functions below are forced inline: a call inside a SIMD loop stops its vectorisation.
 
-/// x^beta for x > 0 (normal), by the inline log and exp.
-[[gnu::always_inline]] [[nodiscard]] inline double power(double x, double beta) {
-  return exp_clamped(beta * log_positive_normal(x));
+/// x^y for x > 0 (clamped to a normal number), by the inline log and exp.
+[[gnu::always_inline]] [[nodiscard]] inline double power(double x, double y) {
+  return exp_clamped(y * log_positive_normal(std::max(x, 1e-300)));
+}
+
+/// p = w^n and dp/dw = n w^(n - 1): N = 5 or 7 by multiplications, N = 0 any n by a power.
+template <int N>
+struct PressureOfW {
+  double pressure, slope;
+};
+template <int N>
+[[gnu::always_inline]] [[nodiscard]] inline PressureOfW<N> pressure_of(double w, double n) {
+  if constexpr (N == 7) {
+    const double w2 = w * w, w4 = w2 * w2, w6 = w4 * w2;
+    return {w6 * w, 7.0 * w6};
+  } else if constexpr (N == 5) {
+    const double w2 = w * w, w4 = w2 * w2;
+    return {w4 * w, 5.0 * w4};
+  } else {
+    const double p = power(w, n);
+    return {p, n * p / w};
+  }
 }
 
 /// The constants of one side that the pressure function uses (eqs. 4.6-4.8).
 struct SideConstants {
-  double sound_speed, shock_a, shock_b, rarefaction_scale, rarefaction_slope, inv_pressure;
+  double sound_speed, shock_a, shock_b, rarefaction_scale;
+  double inv_power;  ///< q_K = p_K^-beta: (p / p_K)^beta = w q_K
 };
 
-[[gnu::always_inline]] [[nodiscard]] inline SideConstants side_constants(double density, double pressure,
-                                                  const GammaConstants& g) {
+[[gnu::always_inline]] [[nodiscard]] inline SideConstants side_constants(double density,
+                                                                         double pressure,
+                                                                         const GammaConstants& g) {
   const double c = std::sqrt(g.gamma * pressure / density);
-  return {c, g.shock_a / density, g.shock_b * pressure, g.rarefaction * c, 1.0 / (density * c),
-          1.0 / pressure};
+  return {c, g.shock_a / density, g.shock_b * pressure, g.rarefaction * c,
+          power(pressure, -g.beta)};
 }
 
-/// f_K(p) and f_K'(p): the shock branch (eq. 4.6) for p > p_K, else the rarefaction branch
-/// (eq. 4.7); both are computed and one is selected, so that the SIMD loops have no branch.
-[[gnu::always_inline]] inline void side_function(double p, double p_k, const SideConstants& k, double beta,
-                          double& value, double& derivative) {
+/// f_K and df_K/dw at w (p = w^n, dp/dw = `slope`): the shock branch (eq. 4.6) for p > p_K, else
+/// the rarefaction branch (eq. 4.7); both are computed and one is selected, so that the SIMD
+/// loops have no branch.
+[[gnu::always_inline]] inline void side_function(double w, double p, double slope, double p_k,
+                                                 const SideConstants& k, double& value,
+                                                 double& derivative) {
   const double inv_sum = 1.0 / (p + k.shock_b);
   const double root = std::sqrt(k.shock_a * inv_sum);
   const double jump = p - p_k;
-  // The rarefaction branch is only used for p <= p_K; the clamp keeps the unused lanes finite
-  // and the log's argument a normal number.
-  const double ratio = std::clamp(p * k.inv_pressure, 1e-300, 1.0);
-  const double z = exp_nonpositive(beta * log_positive_normal(ratio));
   // Both branches evaluated unconditionally, then selected: GCC does not speculate a division
   // out of a conditional arm (it might trap), which would leave a branch and no vectorisation.
-  const double shock_value = jump * root, shock_derivative = root * (1.0 - 0.5 * jump * inv_sum);
-  const double rarefaction_value = k.rarefaction_scale * (z - 1.0);
-  const double rarefaction_derivative = k.rarefaction_slope * z / ratio;
+  const double shock_value = jump * root;
+  const double shock_derivative = root * (1.0 - 0.5 * jump * inv_sum) * slope;
+  const double rarefaction_value = k.rarefaction_scale * (w * k.inv_power - 1.0);
+  const double rarefaction_derivative = k.rarefaction_scale * k.inv_power;
   const bool shock = p > p_k;
   value = shock ? shock_value : rarefaction_value;
   derivative = shock ? shock_derivative : rarefaction_derivative;
 }
 
-/// The adaptive initial guess, sec. 9.5.1, as riemann/exact.cpp: PVRS where the data are smooth,
-/// else TRRS (two rarefactions, when p_PVRS < p_min) or TSRS (two shocks at p_PVRS); half the
-/// sum of the pressures if that is not a positive number. In two parts, so that the batch
-/// computes the costly TRRS and TSRS (three powers, two roots) only for the few problems that are
-/// not smooth: pvrs_guess for every problem, rough_guess for the others.
-[[gnu::always_inline]] [[nodiscard]] inline double pvrs_guess(double rho_l, double u_l, double p_l,
-                                                              double rho_r, double u_r, double p_r,
-                                                              const SideConstants& l,
-                                                              const SideConstants& r, bool& smooth) {
+/// PVRS (eq. 9.20) and whether the data are smooth by sec. 9.5.1's test (p_max <= 2 p_min and
+/// p_PVRS within [p_min, p_max]); PVRS decides which estimate starts the iteration.
+[[gnu::always_inline]] [[nodiscard]] inline double pvrs_estimate(double rho_l, double u_l,
+                                                                 double p_l, double rho_r,
+                                                                 double u_r, double p_r,
+                                                                 const SideConstants& l,
+                                                                 const SideConstants& r,
+                                                                 bool& smooth) {
   const double du = u_r - u_l;
   const double p_min = std::min(p_l, p_r), p_max = std::max(p_l, p_r);
   const double pvrs = std::max(
       0.0, 0.5 * (p_l + p_r) - 0.125 * du * (rho_l + rho_r) * (l.sound_speed + r.sound_speed));
   smooth = (p_max <= 2.0 * p_min) & (p_min <= pvrs) & (pvrs <= p_max);
-  return pvrs;  // positive and finite where smooth: p_min > 0
+  return pvrs;
 }
 
-/// The guess of a problem that pvrs_guess found not smooth.
-[[gnu::always_inline]] [[nodiscard]] inline double rough_guess(double u_l, double p_l, double u_r,
-                                                               double p_r, double pvrs,
-                                                               const SideConstants& l,
-                                                               const SideConstants& r,
-                                                               const GammaConstants& g) {
-  const double du = u_r - u_l;
-  const double p_min = std::min(p_l, p_r);
-  const double numerator = l.sound_speed + r.sound_speed - 0.5 * (g.gamma - 1.0) * du;
-  const double denominator =
-      l.sound_speed * power(l.inv_pressure, g.beta) + r.sound_speed * power(r.inv_pressure, g.beta);
-  const double trrs = power(std::max(numerator / denominator, 1e-300), g.inv_beta);
+/// The two-rarefaction estimate as a w (positive where newton_applies).
+[[gnu::always_inline]] [[nodiscard]] inline double trrs_w(double u_l, double u_r,
+                                                          const SideConstants& l,
+                                                          const SideConstants& r,
+                                                          const GammaConstants& g) {
+  const double numerator = l.sound_speed + r.sound_speed - 0.5 * (g.gamma - 1.0) * (u_r - u_l);
+  return numerator / (l.sound_speed * l.inv_power + r.sound_speed * r.inv_power);
+}
+
+/// Whether the two-shock estimate starts a problem instead (PVRS sees a shock, and not a weak one).
+[[gnu::always_inline]] [[nodiscard]] inline bool strong_shock(double p_l, double p_r, double pvrs,
+                                                              bool smooth) {
+  return !smooth & (pvrs >= std::min(p_l, p_r));
+}
+
+/// The two-shock estimate (sec. 9.4.2, at p_PVRS) as a w; TRRS's w where it is not a positive
+/// number.
+[[gnu::always_inline]] [[nodiscard]] inline double tsrs_w(double u_l, double p_l, double u_r,
+                                                          double p_r, double pvrs,
+                                                          const SideConstants& l,
+                                                          const SideConstants& r,
+                                                          const GammaConstants& g,
+                                                          double fallback) {
   const double g_l = std::sqrt(l.shock_a / (l.shock_b + pvrs));
   const double g_r = std::sqrt(r.shock_a / (r.shock_b + pvrs));
-  const double tsrs = (g_l * p_l + g_r * p_r - du) / (g_l + g_r);
-  const double guess = pvrs < p_min ? trrs : tsrs;
-  const bool usable = (guess > 0.0) & (guess <= std::numeric_limits<double>::max());
-  return usable ? guess : 0.5 * (p_l + p_r);
+  const double tsrs = (g_l * p_l + g_r * p_r - (u_r - u_l)) / (g_l + g_r);
+  const bool usable = (tsrs > 0.0) & (tsrs <= std::numeric_limits<double>::max());
+  return usable ? power(tsrs, g.beta) : fallback;
 }
 
-/// The whole guess of one problem.
-[[gnu::always_inline]] [[nodiscard]] inline double initial_guess(double rho_l, double u_l, double p_l, double rho_r,
-                                          double u_r, double p_r, const SideConstants& l,
-                                          const SideConstants& r, const GammaConstants& g) {
-  bool smooth = false;
-  const double pvrs = pvrs_guess(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, smooth);
-  return smooth ? pvrs : rough_guess(u_l, p_l, u_r, p_r, pvrs, l, r, g);
-}
-
-/// One Newton step on lane data, from p: returns the next iterate and the new status.
-/// Converged when the step is below kConvergedStep relative: the iteration converges
-/// quadratically (f is monotone and concave; |f'' / 2 f'| p is below about 1 on both branches),
-/// so the error of the next iterate is about the square of the step, below
-/// kRelativeTolerance, and it is the answer; its u* (eq. 4.9) is the u* of the point evaluated,
-/// from the values f_K(p) in hand, carried to the next iterate by the derivatives in hand, with
-/// an error of the same order. The evaluation that a stop on a step below kRelativeTolerance
+/// One Newton step on f(w) from w: returns the next iterate and the new status.
+/// Converged when the step changes p by less than kConvergedStep (relative: n dw / w): the
+/// iteration converges quadratically, so the error of the next iterate is about the square of
+/// the step, below 1e-12, and it is the answer; its u* (eq. 4.9) is the u* of the point
+/// evaluated, from the values f_K in hand, carried to the next iterate by the derivatives in
+/// hand, with an error of the same order. The evaluation that a stop on a step below 1e-12
 /// (riemann/exact.cpp) and a separate u* pass would add is saved.
 struct NewtonStep {
-  double pressure;  ///< the next iterate (the answer once converged)
+  double w;         ///< the next iterate (the answer once converged)
   double velocity;  ///< u* at the next iterate (meaningful once converged)
   double status;    ///< kIterating, kConverged or kFullSolver
 };
 // Returned by value, not through reference arguments: `omp simd` gives a local whose address
 // is taken a per-lane array in memory, which GCC 12 then fails to vectorise.
-[[gnu::always_inline]] [[nodiscard]] inline NewtonStep newton_step(double p, double u_l,
+template <int N>
+[[gnu::always_inline]] [[nodiscard]] inline NewtonStep newton_step(double w, double u_l,
                                                                    double u_r, double p_l,
                                                                    double p_r,
                                                                    const SideConstants& l,
                                                                    const SideConstants& r,
-                                                                   double beta) {
+                                                                   double n) {
+  const PressureOfW<N> at = pressure_of<N>(w, n);
   double value_l, derivative_l, value_r, derivative_r;
-  side_function(p, p_l, l, beta, value_l, derivative_l);
-  side_function(p, p_r, r, beta, value_r, derivative_r);
-  double next = p - (value_l + value_r + (u_r - u_l)) / (derivative_l + derivative_r);
+  side_function(w, at.pressure, at.slope, p_l, l, value_l, derivative_l);
+  side_function(w, at.pressure, at.slope, p_r, r, value_r, derivative_r);
+  double next = w - (value_l + value_r + (u_r - u_l)) / (derivative_l + derivative_r);
   const bool finite = std::abs(next) <= std::numeric_limits<double>::max();  // false for NaN
-  next = next <= 0.0 ? 0.5 * p : next;
-  const double relative_change = 2.0 * std::abs(next - p) / (next + p);
-  const bool converged = finite & (relative_change < kConvergedStep);
+  next = next <= 0.0 ? 0.5 * w : next;
+  // n |dw| / w < tolerance, with w the mean of the two iterates, written without a division.
+  const bool converged =
+      finite & (2.0 * n * std::abs(next - w) < kConvergedStep * (next + w));
   const double u_evaluated = 0.5 * (u_l + u_r) + 0.5 * (value_r - value_l);
-  const double u_next = u_evaluated + 0.5 * (derivative_r - derivative_l) * (next - p);
-  return {finite ? next : p, u_next, !finite ? kFullSolver : converged ? kConverged : kIterating};
+  const double u_next = u_evaluated + 0.5 * (derivative_r - derivative_l) * (next - w);
+  return {finite ? next : w, u_next, !finite ? kFullSolver : converged ? kConverged : kIterating};
 }
 
 /// No vacuum state and no vacuum generated (eq. 4.40): the Newton path applies.
@@ -207,13 +234,10 @@ struct NewtonStep {
          (g.rarefaction * (l.sound_speed + r.sound_speed) > u_r - u_l);
 }
 
-}  // namespace pair_riemann_detail
-
-/// (p*, u*) of one Riemann problem, by the batch's lane code (for gsph_pair and the tests).
-[[nodiscard]] inline StarState pair_exact_star_state(const RiemannState& left,
-                                                     const RiemannState& right,
-                                                     const GammaConstants& g) {
-  using namespace pair_riemann_detail;
+/// (p*, u*) of one Riemann problem, by the batch's lane code.
+template <int N>
+[[nodiscard]] inline StarState one_star_state(const RiemannState& left, const RiemannState& right,
+                                              const GammaConstants& g) {
   const double rho_l = left.density, u_l = left.normal_velocity, p_l = left.pressure;
   const double rho_r = right.density, u_r = right.normal_velocity, p_r = right.pressure;
   if (!(rho_l > 0.0) || !(rho_r > 0.0)) return exact_star_state(left, right, g.gamma);
@@ -221,14 +245,31 @@ struct NewtonStep {
   if (!newton_applies(rho_l, u_l, rho_r, u_r, l, r, g)) {
     return exact_star_state(left, right, g.gamma);
   }
-  double p = initial_guess(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, g);
+  bool smooth = false;
+  const double pvrs = pvrs_estimate(rho_l, u_l, p_l, rho_r, u_r, p_r, l, r, smooth);
+  double w = trrs_w(u_l, u_r, l, r, g);
+  if (strong_shock(p_l, p_r, pvrs, smooth)) w = tsrs_w(u_l, p_l, u_r, p_r, pvrs, l, r, g, w);
   for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
-    const NewtonStep step = newton_step(p, u_l, u_r, p_l, p_r, l, r, g.beta);
-    if (step.status == kConverged) return {step.pressure, step.velocity};
+    const NewtonStep step = newton_step<N>(w, u_l, u_r, p_l, p_r, l, r, g.inv_beta);
+    if (step.status == kConverged) {
+      return {pressure_of<N>(step.w, g.inv_beta).pressure, step.velocity};
+    }
     if (step.status == kFullSolver) break;
-    p = step.pressure;
+    w = step.w;
   }
   return exact_star_state(left, right, g.gamma);
+}
+
+}  // namespace pair_riemann_detail
+
+/// (p*, u*) of one Riemann problem, by the batch's lane code (for gsph_pair and the tests).
+[[nodiscard]] inline StarState pair_exact_star_state(const RiemannState& left,
+                                                     const RiemannState& right,
+                                                     const GammaConstants& g) {
+  using namespace pair_riemann_detail;
+  if (g.integer_exponent == 7) return one_star_state<7>(left, right, g);
+  if (g.integer_exponent == 5) return one_star_state<5>(left, right, g);
+  return one_star_state<0>(left, right, g);
 }
 
 /// Many Riemann problems, solved together: add() them (or resize() and write them through
@@ -259,63 +300,68 @@ class PairRiemannBatch {
     return k;
   }
 
-  void solve(const GammaConstants& g);
+  void solve(const GammaConstants& g) {
+    if (g.integer_exponent == 7) {
+      solve_with<7>(g);
+    } else if (g.integer_exponent == 5) {
+      solve_with<5>(g);
+    } else {
+      solve_with<0>(g);
+    }
+  }
 
   [[nodiscard]] StarState star(std::size_t k) const { return {p_[k], u_[k]}; }
 
  private:
+  template <int N>
+  void solve_with(const GammaConstants& g);
   void grow();
 
   std::size_t size_ = 0;
   std::vector<double> rho_l_, u_l_, p_l_, rho_r_, u_r_, p_r_;        // the problems
   /// Side constants, one array per member (SoA, so the SIMD loops load them contiguously).
   struct SideArrays {
-    std::vector<double> sound_speed, shock_a, shock_b, rarefaction_scale, rarefaction_slope,
-        inv_pressure;
+    std::vector<double> sound_speed, shock_a, shock_b, rarefaction_scale, inv_power;
     void resize(std::size_t n) {
-      for (auto* a : {&sound_speed, &shock_a, &shock_b, &rarefaction_scale, &rarefaction_slope,
-                      &inv_pressure}) {
+      for (auto* a : {&sound_speed, &shock_a, &shock_b, &rarefaction_scale, &inv_power}) {
         a->resize(n);
       }
     }
   };
   struct SidePointers {
-    double *sound_speed, *shock_a, *shock_b, *rarefaction_scale, *rarefaction_slope, *inv_pressure;
+    double *sound_speed, *shock_a, *shock_b, *rarefaction_scale, *inv_power;
     explicit SidePointers(SideArrays& a)
         : sound_speed(a.sound_speed.data()),
           shock_a(a.shock_a.data()),
           shock_b(a.shock_b.data()),
           rarefaction_scale(a.rarefaction_scale.data()),
-          rarefaction_slope(a.rarefaction_slope.data()),
-          inv_pressure(a.inv_pressure.data()) {}
+          inv_power(a.inv_power.data()) {}
     [[gnu::always_inline]] void store(long k, const pair_riemann_detail::SideConstants& c) const {
       sound_speed[k] = c.sound_speed, shock_a[k] = c.shock_a, shock_b[k] = c.shock_b;
-      rarefaction_scale[k] = c.rarefaction_scale, rarefaction_slope[k] = c.rarefaction_slope;
-      inv_pressure[k] = c.inv_pressure;
+      rarefaction_scale[k] = c.rarefaction_scale, inv_power[k] = c.inv_power;
     }
     [[gnu::always_inline]] pair_riemann_detail::SideConstants load(long k) const {
-      return {sound_speed[k],       shock_a[k],           shock_b[k],
-              rarefaction_scale[k], rarefaction_slope[k], inv_pressure[k]};
+      return {sound_speed[k], shock_a[k], shock_b[k], rarefaction_scale[k], inv_power[k]};
     }
   };
   SideArrays left_, right_;              // the problems' side constants
-  std::vector<double> p_, u_, status_;  // the answers
-  /// A subset of the problems (the rough guesses, the lanes still iterating) copied into
+  std::vector<double> w_, p_, u_, status_;  // the iterates and the answers
+  /// A subset of the problems (the strong-shock guesses, the lanes still iterating) copied into
   /// contiguous arrays: AVX2 has no scatter, so a loop that stores through a list of lanes
   /// stays scalar, while one over packed lanes vectorises.
   struct Packed {
     std::vector<std::uint32_t> lane;  ///< the problem each packed slot holds
-    std::vector<double> p, u_l, u_r, p_l, p_r, u, status;
+    std::vector<double> w, u_l, u_r, p_l, p_r, u, status;
     SideArrays left, right;
     void resize(std::size_t n) {
       lane.resize(n);
-      for (auto* a : {&p, &u_l, &u_r, &p_l, &p_r, &u, &status}) a->resize(n);
+      for (auto* a : {&w, &u_l, &u_r, &p_l, &p_r, &u, &status}) a->resize(n);
       left.resize(n);
       right.resize(n);
     }
   };
   Packed packed_;
-  /// Copies problem k (with its current pressure) into packed slot a.
+  /// Copies problem k (with its current w) into packed slot a.
   void pack(long a, long k);
   /// Moves packed slot from to slot to (to <= from).
   void repack(long to, long from);
@@ -323,7 +369,8 @@ class PairRiemannBatch {
 
 inline void PairRiemannBatch::grow() {
   const std::size_t n = std::max<std::size_t>(256, 2 * rho_l_.size());
-  for (std::vector<double>* a : {&rho_l_, &u_l_, &p_l_, &rho_r_, &u_r_, &p_r_, &p_, &u_, &status_}) {
+  for (std::vector<double>* a :
+       {&rho_l_, &u_l_, &p_l_, &rho_r_, &u_r_, &p_r_, &w_, &p_, &u_, &status_}) {
     a->resize(n);
   }
   left_.resize(n);
@@ -335,7 +382,7 @@ inline void PairRiemannBatch::pack(long a, long k) {
   Packed& q = packed_;
   const SidePointers left(left_), right(right_), packed_left(q.left), packed_right(q.right);
   q.lane[a] = static_cast<std::uint32_t>(k);
-  q.p[a] = p_[k], q.u_l[a] = u_l_[k], q.u_r[a] = u_r_[k], q.p_l[a] = p_l_[k], q.p_r[a] = p_r_[k];
+  q.w[a] = w_[k], q.u_l[a] = u_l_[k], q.u_r[a] = u_r_[k], q.p_l[a] = p_l_[k], q.p_r[a] = p_r_[k];
   packed_left.store(a, left.load(k));
   packed_right.store(a, right.load(k));
 }
@@ -344,27 +391,29 @@ inline void PairRiemannBatch::repack(long to, long from) {
   Packed& q = packed_;
   const SidePointers left(q.left), right(q.right);
   q.lane[to] = q.lane[from];
-  q.p[to] = q.p[from], q.u_l[to] = q.u_l[from], q.u_r[to] = q.u_r[from];
+  q.w[to] = q.w[from], q.u_l[to] = q.u_l[from], q.u_r[to] = q.u_r[from];
   q.p_l[to] = q.p_l[from], q.p_r[to] = q.p_r[from];
   left.store(to, left.load(from));
   right.store(to, right.load(from));
 }
 
-inline void PairRiemannBatch::solve(const GammaConstants& gas) {
+template <int N>
+inline void PairRiemannBatch::solve_with(const GammaConstants& gas) {
   using namespace pair_riemann_detail;
   // A local copy: loads through the reference inside the SIMD loops (which store doubles) are
   // not loop invariant to GCC, and those loops stayed scalar.
   const GammaConstants g = gas;
-  const double beta = g.beta;
+  const double n_exponent = g.inv_beta;
   const long n = static_cast<long>(size_);
   const double *rho_l = rho_l_.data(), *u_l = u_l_.data(), *p_l = p_l_.data();
   const double *rho_r = rho_r_.data(), *u_r = u_r_.data(), *p_r = p_r_.data();
   const SidePointers left(left_), right(right_);
-  double *p = p_.data(), *u = u_.data(), *status = status_.data();
-  // 1. Side constants, the vacuum test and the initial guess: PVRS for every problem, then
-  //    TRRS / TSRS for the few that are not smooth (most GSPH pairs are neighbours in a smooth
-  //    flow: 94 % in sod-sph), packed as the iterations below are.
-  double* smooth = u_.data();  // u* is written only at step 3: scratch until then
+  double *w = w_.data(), *p = p_.data(), *u = u_.data(), *status = status_.data();
+  // 1. Side constants, the vacuum test and the start: TRRS's w for every problem, TSRS's for
+  //    the few where PVRS sees a strong shock, packed as the iterations below are. (u* is
+  //    written only at step 3, p at step 4: scratch until then.)
+  double* strong = u_.data();
+  double* pvrs = p_.data();
 #pragma omp simd
   for (long k = 0; k < n; ++k) {
     const SideConstants l = side_constants(rho_l[k], p_l[k], g);
@@ -372,34 +421,38 @@ inline void PairRiemannBatch::solve(const GammaConstants& gas) {
     left.store(k, l), right.store(k, r);
     const bool newton = newton_applies(rho_l[k], u_l[k], rho_r[k], u_r[k], l, r, g);
     status[k] = newton ? kIterating : kFullSolver;
-    bool is_smooth = false;
-    p[k] = pvrs_guess(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, is_smooth);
-    smooth[k] = is_smooth ? 1.0 : 0.0;
+    bool smooth = false;
+    pvrs[k] = pvrs_estimate(rho_l[k], u_l[k], p_l[k], rho_r[k], u_r[k], p_r[k], l, r, smooth);
+    strong[k] = strong_shock(p_l[k], p_r[k], pvrs[k], smooth) ? 1.0 : 0.0;
+    w[k] = trrs_w(u_l[k], u_r[k], l, r, g);
   }
   Packed& q = packed_;
-  long rough = 0;
+  long shocks = 0;
   for (long k = 0; k < n; ++k) {
-    if (smooth[k] == 0.0) pack(rough++, k);
+    if (strong[k] != 0.0) {
+      pack(shocks, k);
+      q.u[shocks++] = pvrs[k];  // q.u: scratch here
+    }
   }
   {
     const SidePointers packed_left(q.left), packed_right(q.right);
 #pragma omp simd
-    for (long a = 0; a < rough; ++a) {
-      q.p[a] = rough_guess(q.u_l[a], q.p_l[a], q.u_r[a], q.p_r[a], q.p[a], packed_left.load(a),
-                           packed_right.load(a), g);
+    for (long a = 0; a < shocks; ++a) {
+      q.w[a] = tsrs_w(q.u_l[a], q.p_l[a], q.u_r[a], q.p_r[a], q.u[a], packed_left.load(a),
+                      packed_right.load(a), g, q.w[a]);
     }
   }
-  for (long a = 0; a < rough; ++a) p[q.lane[a]] = q.p[a];
+  for (long a = 0; a < shocks; ++a) w[q.lane[a]] = q.w[a];
   // 2. Newton iterations until every lane has converged or left for the full solver. The first
   //    runs over every lane; the later ones only over the lanes still iterating, packed
   //    (most problems converge in a few steps, a few take more: iterating every lane until the
   //    slowest is done spent most of the solver's time on finished lanes).
 #pragma omp simd
   for (long k = 0; k < n; ++k) {
-    const NewtonStep s =
-        newton_step(p[k], u_l[k], u_r[k], p_l[k], p_r[k], left.load(k), right.load(k), beta);
+    const NewtonStep s = newton_step<N>(w[k], u_l[k], u_r[k], p_l[k], p_r[k], left.load(k),
+                                        right.load(k), n_exponent);
     const bool active = status[k] == kIterating;
-    p[k] = active ? s.pressure : p[k];
+    w[k] = active ? s.w : w[k];
     u[k] = s.velocity;  // meaningful once converged
     status[k] = active ? s.status : status[k];
   }
@@ -412,10 +465,10 @@ inline void PairRiemannBatch::solve(const GammaConstants& gas) {
     const SidePointers packed_left(q.left), packed_right(q.right);
 #pragma omp simd
     for (long a = 0; a < count; ++a) {
-      const NewtonStep s = newton_step(q.p[a], q.u_l[a], q.u_r[a], q.p_l[a], q.p_r[a],
-                                       packed_left.load(a), packed_right.load(a), beta);
+      const NewtonStep s = newton_step<N>(q.w[a], q.u_l[a], q.u_r[a], q.p_l[a], q.p_r[a],
+                                          packed_left.load(a), packed_right.load(a), n_exponent);
       q.status[a] = s.status;
-      q.p[a] = s.pressure;
+      q.w[a] = s.w;
       q.u[a] = s.velocity;
     }
     long still = 0;
@@ -425,11 +478,14 @@ inline void PairRiemannBatch::solve(const GammaConstants& gas) {
         continue;
       }
       const std::uint32_t k = q.lane[a];
-      p[k] = q.p[a], u[k] = q.u[a], status[k] = q.status[a];
+      w[k] = q.w[a], u[k] = q.u[a], status[k] = q.status[a];
     }
     count = still;
   }
-  // 3. The rest (vacuum, no convergence) by the full solver, one at a time.
+  // 3. The pressures of the converged iterates.
+#pragma omp simd
+  for (long k = 0; k < n; ++k) p[k] = pressure_of<N>(w[k], n_exponent).pressure;
+  // 4. The rest (vacuum, no convergence) by the full solver, one at a time.
   for (long k = 0; k < n; ++k) {
     if (status[k] == kConverged) continue;
     const StarState s = exact_star_state({rho_l[k], u_l[k], 0.0, p_l[k]},
