@@ -2,7 +2,6 @@
 #include "hybrid/hybrid_simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -376,36 +375,23 @@ void HybridSimulation::sub_cycle(double dt) {
 }
 
 void HybridSimulation::advance(double dt) {
-  auto clock = std::chrono::steady_clock::now();
-  // Adds the time since the last lap to `total`.
-  const auto lap = [&clock](double& total) {
-    const auto now = std::chrono::steady_clock::now();
-    total += std::chrono::duration<double>(now - clock).count();
-    clock = now;
-  };
-  fvm_.advance(dt);  // 1
-  fvm_.update_primitives();
-  lap(step_times_.fvm);
-  const std::vector<std::int8_t> new_region = current_regions();  // 2, 3
-  lap(step_times_.regions);
-  update_particles(new_region);  // 4, 5
+  step_times_.time("1 fvm step", [&] {
+    fvm_.advance(dt);
+    fvm_.update_primitives();
+  });
+  const std::vector<std::int8_t> new_region =
+      step_times_.time("2-3 flags and regions", [&] { return current_regions(); });
+  step_times_.time("4-5 injection, removal, FVM -> SPH (with a refresh of the particles)",
+                   [&] { update_particles(new_region); });
   region_ = new_region;
-  lap(step_times_.particles);
-  sub_cycle(dt);  // 6
-  lap(step_times_.sub_cycle);
-  deposit(region_);  // 7
-  lap(step_times_.deposit);
+  step_times_.time("6 SPH sub-steps", [&] { sub_cycle(dt); });
+  step_times_.time("7 deposit SPH -> FVM (with a refresh of the particles)",
+                   [&] { deposit(region_); });
   ++counters_.fvm_steps;  // 8: conserved cells are the state
 }
 
 std::vector<std::pair<std::string, double>> HybridSimulation::step_phases() const {
-  std::vector<std::pair<std::string, double>> phases{
-      {"1 fvm step", step_times_.fvm},
-      {"2-3 flags and regions", step_times_.regions},
-      {"4-5 injection, removal, FVM -> SPH (with a refresh of the particles)",
-       step_times_.particles},
-      {"6 SPH sub-steps", step_times_.sub_cycle},
-      {"7 deposit SPH -> FVM (with a refresh of the particles)", step_times_.deposit}};
+  std::vector<std::pair<std::string, double>> phases = step_times_.entries();
   // The SPH solver's stages over 4-7: the refreshes are the closing stages of a step (walls
   // and sort to summation density).
   if (sph_) {

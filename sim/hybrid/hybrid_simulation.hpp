@@ -23,6 +23,7 @@
 #include "fvm/ctu_solver.hpp"
 #include "hybrid/flagging.hpp"
 #include "hybrid/grid_transfer.hpp"
+#include "run/phase_timers.hpp"
 #include "run/simulation.hpp"
 #include "scene/scene.hpp"
 #include "sph/gsph_solver.hpp"
@@ -96,10 +97,7 @@ class HybridSimulation final : public Simulation {
   std::size_t initial_particles_ = 0;  ///< laid by the constructor, for the plan
   HybridCounters counters_;
   /// Seconds inside advance() by step of the algorithm (the numbers of advance()'s comments).
-  struct StepTimes {
-    double fvm = 0.0, regions = 0.0, particles = 0.0, sub_cycle = 0.0, deposit = 0.0;
-  };
-  StepTimes step_times_;
+  PhaseTimers step_times_;
   std::string sub_cycle_problem_;
 };
 

@@ -89,7 +89,7 @@ void RunLog::on_finish(const RunView& view, const RunOutcome& outcome) {
   const auto percent = [&](double seconds) {
     return view.wall_seconds > 0.0 ? 100.0 * seconds / view.wall_seconds : 0.0;
   };
-  const std::string step_phase = view.simulation.method_name() + " step";
+  const std::string step_phase = view.simulation.step_phase_name();
   for (const auto& [phase, seconds] : outcome.phase_seconds) {
     out << "  " << phase << ": " << seconds << " s (" << percent(seconds) << "%)\n";
     if (phase != step_phase) continue;

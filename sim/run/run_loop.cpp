@@ -70,7 +70,7 @@ RunSummary run_simulation(const Scene& scene, Simulation& simulation,
       break;
     }
     const StepChoice choice = time_control.next(time, step, stable);
-    timers.time(simulation.method_name() + " step", [&] { simulation.advance(choice.dt); });
+    timers.time(simulation.step_phase_name(), [&] { simulation.advance(choice.dt); });
     time_control.taken(choice);
     last = choice;
     ++step;

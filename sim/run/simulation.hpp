@@ -85,6 +85,8 @@ class Simulation {
  public:
   virtual ~Simulation() = default;
   [[nodiscard]] virtual std::string method_name() const = 0;
+  /// The run loop's phase for advance() ("hybrid step"), which step_phases() breaks down.
+  [[nodiscard]] std::string step_phase_name() const { return method_name() + " step"; }
   [[nodiscard]] virtual const IdealGas& gas() const = 0;
   /// The largest stable step from the method's own limit (CFL), before the run's time controls.
   [[nodiscard]] virtual double stable_time_step() = 0;
