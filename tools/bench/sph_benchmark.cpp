@@ -4,6 +4,7 @@
 // The gas is perturbed (velocities +-5% of c, energies +-10%, seeded) so that every pair solves
 // a real Riemann problem; a uniform gas would take the solver's shortcut and flatter the figure.
 //   bench_sph --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+// The timed steps follow one untimed step (see step()).
 // Counters: particle_updates (items/s, wall clock), per_cpu_s (particle-updates per CPU-second
 // of all threads: the figure to quote on a shared machine), and the share of each stage.
 #include <benchmark/benchmark.h>
@@ -55,7 +56,13 @@ void step(benchmark::State& state, RiemannSolverKind riemann) {
   omp_set_num_threads(threads);
   sph::GsphSolver solver = make_box(side, riemann);
   const double dt = solver.stable_time_step();
+  // One untimed step first: it grows the step's scratch arrays (pair buffers, lists, Riemann
+  // batches) to their size, so that the timed steps measure what every later step of a run
+  // costs, not the first touch of fresh pages.
+  solver.advance(dt);
   const sph::StageTimes before = solver.stage_times();
+  const long steps_before = solver.counters().steps;
+  const long pairs_before = solver.counters().pairs;
   const double cpu_start = process_cpu_seconds();
   for (auto _ : state) solver.advance(dt);
   const double cpu = process_cpu_seconds() - cpu_start;
@@ -77,7 +84,8 @@ void step(benchmark::State& state, RiemannSolverKind riemann) {
   state.counters["other"] = share(t.walls_and_sort + t.ghosts + t.update,
                                   before.walls_and_sort + before.ghosts + before.update);
   state.counters["pairs_per_particle"] =
-      static_cast<double>(solver.counters().pairs) / (n * solver.counters().steps);
+      static_cast<double>(solver.counters().pairs - pairs_before) /
+      (n * static_cast<double>(solver.counters().steps - steps_before));
 }
 
 void exact_step(benchmark::State& state) {
