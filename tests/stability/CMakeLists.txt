@@ -6,4 +6,4 @@ blast_add_test(test_stability_sph stability sph_charge_test.cpp)
 # (`ctest -L stability` still selects them); the sanitized pass (`-L '^(unit|stability)$'`)
 # leaves them out, where they would take hours.
 blast_add_test(test_stability_particles stability-long particle_shock_tubes_test.cpp
-               particle_2d_test.cpp charges_test.cpp)
+               particle_2d_test.cpp charges_test.cpp planar_blast_test.cpp)
