@@ -26,6 +26,11 @@ namespace {
 /// A sub-cycle that needs more SPH steps than this is reported as a failure, not waited for.
 constexpr long kMaxSubSteps = 100000;
 
+/// A boundary cell whose particles hold less than this fraction of its FVM mass (the gas has
+/// drifted out of it, into the active cells) is laid anew on the lattice. Measured on the planar
+/// blast (update_particles): 0.3 -> L1 0.134, 0.5 -> 0.080, 0.8 -> 0.154.
+constexpr double kRefillFraction = 0.5;
+
 hybrid::FlagCriteria flag_criteria(const Scene& scene) {
   const HybridParams& p = scene.hybrid;
   hybrid::FlagCriteria c;
@@ -65,6 +70,10 @@ void append_particle(sph::ParticleArrays& p, std::int64_t id, double x, double y
   p.region[n] = region;
   p.density[n] = q.density;
   p.pressure[n] = q.pressure;
+  // Read by the pair forces (the strong-shock test, the reconstruction's levers, conduction):
+  // a boundary particle's must be its FVM state's, which the EOS pass (active particles only)
+  // does not set. (The ring once had 0 here.)
+  p.sound_speed[n] = IdealGas{gamma}.sound_speed(q.density, q.pressure);
   p.h[n] = smoothing_length;
 }
 
@@ -232,49 +241,94 @@ double HybridSimulation::stable_time_step() {
   return fvm_.cfl_time_step();
 }
 
-// Steps 4 and 5. Active particles stay where they are; the boundary ring is laid anew on the
-// lattice every FVM step with the FVM state (Eq. 23). During the sub-steps the boundary
-// particles drift with their frozen velocity (GsphSolver::set_coupled), so the ring follows
-// the active particles it supports: without it, the gas flowing through the SPH region opens a
-// gap on the upstream side that grows every step (a density deficit seen in hybrid Sod). A
-// boundary particle that drifted into an active cell is inflow from the FVM and joins the active
-// particles; particles now in boundary or FVM-only cells go.
+// Steps 4 and 5. A particle keeps its place and its mass whatever its cell's role: it is
+// active in an active cell and a boundary particle in a boundary cell, where it takes the FVM's
+// state at its position (Eq. 23: velocity, density, pressure, hence specific energy) and is
+// frozen during the sub-steps; in an FVM-only cell it goes. Lattices are laid (at the injection
+// map's sites, with the FVM's state) only in cells entering the SPH region from FVM-only, and
+// in boundary cells the gas has emptied below kRefillFraction of their FVM mass.
+//
+// Why the particles keep their places: the ring was once laid anew on the lattice every FVM step
+// (and a cell re-entering the active set took a fresh lattice too). Behind a blast's shock the
+// active particles are compressed along the flow, to about 1/4.6 of the lattice spacing and
+// the same mass; the lattice particles laid next to them held 4.6 times their mass, those that
+// drifted in joined them, and as the band moved on every step re-laid the coarse FVM's state
+// where SPH's had been. On a planar blast off a wall (tests/stability/planar_blast_test.cpp,
+// the blast scenes' coupling) the coarse cells' L1 density was 0.574 at t = 0.25 against the
+// coarse FVM alone's 0.084, with particles at 7.0 (the strong-shock limit is 6) and the run
+// non-physical at t = 0.5; with the particles kept: 0.080, 4.84, and the shock within 0.1 % of
+// the reference to t = 0.75 (the session notes of 18 Dec 2026 list the variants measured).
+// During the sub-steps the boundary particles drift with their frozen velocity
+// (GsphSolver::set_coupled), so that they follow the active particles they support instead of
+// opening a gap upstream of them; one that drifted into an active cell joins the active ones.
 void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_region) {
   const GridGeometry& g = fvm_.geometry();
   const PrimitiveFields& q = fvm_.primitives();
   const double gamma = scene_.gamma;
   sph::ParticleArrays fresh;
   sph::ParticleArrays& p = sph_ ? sph_->edit_particles() : fresh;
+  const auto boundary_cell = static_cast<std::int8_t>(CellRegion::sph_boundary);
+  const std::size_t cells = static_cast<std::size_t>(g.nx) * g.ny;
+
+  // The mass each SPH cell of the new regions holds in the particles already there.
+  std::vector<long> cell_of(p.size(), -1);
+  std::vector<double> held_mass(cells, 0.0);
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
+    cell_of[n] = cell;
+    if (cell >= 0 && new_region[static_cast<std::size_t>(cell)] != kCellFvm) {
+      held_mass[static_cast<std::size_t>(cell)] += p.mass[n];
+    }
+  }
+  // The cells laid anew on the lattice (their particles, if any, go).
+  std::vector<char> lay(cells, 0);
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
+      if (new_region[c] == kCellFvm) continue;
+      const bool entering = region_[c] == kCellFvm;
+      const bool emptied =
+          new_region[c] == boundary_cell &&
+          held_mass[c] < kRefillFraction * fvm_.conserved().density[g.index(i, j)] * g.cell_area();
+      lay[c] = entering || emptied ? 1 : 0;
+    }
+  }
 
   std::vector<char> keep(p.size(), 0);
   long left_sph = 0;
   for (std::size_t n = 0; n < p.size(); ++n) {
-    const long cell = hybrid::containing_cell(g, p.x[n], p.y[n]);
-    // Only cells that were active and stay active keep particles: a cell that just became
-    // active gets a fresh lattice with its whole content below, even if a few ring particles
-    // drifted into it (it would otherwise stay nearly empty).
-    const bool in_active = cell >= 0 && new_region[static_cast<std::size_t>(cell)] == kCellActive &&
-                           region_[static_cast<std::size_t>(cell)] == kCellActive;
-    if (!in_active) {
+    const long cell = cell_of[n];
+    const bool stays = cell >= 0 && new_region[static_cast<std::size_t>(cell)] != kCellFvm &&
+                       !lay[static_cast<std::size_t>(cell)];
+    if (!stays) {
       if (p.region[n] != kBoundary) ++left_sph;
       continue;
     }
     keep[n] = 1;
-    if (p.region[n] == kBoundary) ++counters_.inflow;
-    p.region[n] = kActive;
+    if (new_region[static_cast<std::size_t>(cell)] == kCellActive) {
+      if (p.region[n] == kBoundary) ++counters_.inflow;
+      p.region[n] = kActive;  // last step's injected ones too
+      continue;
+    }
+    const Primitive s = hybrid::interpolate_primitive(g, q, p.x[n], p.y[n]);
+    p.region[n] = kBoundary;
+    p.vx[n] = s.velocity_x;
+    p.vy[n] = s.velocity_y;
+    p.density[n] = s.density;
+    p.pressure[n] = s.pressure;
+    p.energy[n] = s.pressure / ((gamma - 1.0) * s.density);
+    p.sound_speed[n] = fvm_.gas().sound_speed(s.density, s.pressure);  // see append_particle
   }
   counters_.removed += left_sph;
   p.compact(keep, p.size());
 
-  // New particles on the lattice: the whole boundary ring, and every cell that just became
-  // active. (An active cell the gas has emptied, as the centre of a blast, stays empty: a
-  // lattice of near-vacuum particles among the sparse old ones does not survive.)
+  // (An active cell the gas has emptied, as the centre of a blast, is not laid anew: a lattice
+  // of near-vacuum particles among the sparse old ones does not survive.)
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
-      const bool boundary = new_region[c] == static_cast<std::int8_t>(CellRegion::sph_boundary);
-      const bool joined = new_region[c] == kCellActive && region_[c] != kCellActive;
-      if (!boundary && !joined) continue;
+      if (!lay[c]) continue;
+      const bool boundary = new_region[c] == boundary_cell;
       const std::size_t first = p.size();
       for (const auto& site : hybrid::cell_sites(g, i, j, params_.beta)) {
         const Primitive s = hybrid::interpolate_primitive(g, q, site[0], site[1]);
@@ -294,11 +348,14 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
     sph_ = std::make_unique<sph::GsphSolver>(std::move(fresh), sph_box(scene_), IdealGas{gamma},
                                              scene_.sph);
     sph_->set_coupled(true);
-  } else if (sph_ && p.size() > 0) {
+  } else if (sph_) {
     // With a pilot density: the particles kept from the deposit's refresh already have one,
-    // but without this one for the injected and the former ring particles (h of their
-    // lattice) the hybrid LeBlanc tube went non-physical at step 24, and seed-blast's quadrant
-    // left the full domain's by 1.4e-7 in five steps (1e-10 with it).
+    // but without this one for the laid and the boundary particles (h of their lattice, or of
+    // their old density) the hybrid LeBlanc tube went non-physical at step 24, and seed-blast's
+    // quadrant left the full domain's by 1.4e-7 in five steps (1e-10 with it). Also when no
+    // particle is left, so that the solver counts none (it kept its old count, and the next
+    // sub-step grew the empty arrays back to it with zeros: a planar blast's run stopped when
+    // its shock had left the domain).
     sph_->refresh();
   }
   counters_.peak_particles = std::max(counters_.peak_particles, particle_count());
@@ -460,7 +517,7 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
       {"hybrid particles at most", static_cast<double>(counters_.peak_particles)},
       {"hybrid particles injected", static_cast<double>(counters_.injected)},
       {"hybrid particles removed", static_cast<double>(counters_.removed)},
-      {"hybrid boundary particles that flowed in", static_cast<double>(counters_.inflow)},
+      {"hybrid boundary particles that became active", static_cast<double>(counters_.inflow)},
       {"hybrid SPH sub-steps", static_cast<double>(counters_.sub_steps)},
       {"hybrid largest mass correction (conservative deposit)", counters_.largest_mass_correction},
       {"hybrid largest energy correction (conservative deposit)",

@@ -5,11 +5,11 @@
 //   2. cells whose gradients exceed the thresholds are flagged (flagging.hpp);
 //   3. flagged cells grown by active_width are SPH-active, the next boundary_width cells SPH
 //      boundary (coupling_regions.hpp);
-//   4. cells that just became SPH-active and hold no particle get beta x beta particles on the
-//      lattice (injection_map.hpp); particles outside the active cells are removed;
-//   5. the boundary ring is laid on the lattice with the FVM state by bilinear interpolation
-//      (Eq. 23); its particles are frozen (they drift with their velocity, see
-//      update_particles());
+//   4. cells that just entered the SPH region get beta x beta particles on the lattice
+//      (injection_map.hpp); particles in FVM-only cells are removed; the others keep their
+//      places, active in active cells, boundary particles in boundary cells;
+//   5. the boundary particles take the FVM state at their positions by bilinear interpolation
+//      (Eq. 23) and are frozen (they drift with their velocity, see update_particles());
 //   6. SPH sub-cycles with its own CFL step until it reaches the FVM time (last step clipped);
 //   7. the particles give their state back to the SPH-active cells (Eq. 24, or conservatively;
 //      hybrid_deposit.cpp);
@@ -33,7 +33,7 @@ namespace blast {
 struct HybridCounters {
   long injected = 0;   ///< particles injected in all
   long removed = 0;    ///< active particles removed in all (left the SPH region)
-  long inflow = 0;     ///< boundary particles that drifted into active cells and joined them
+  long inflow = 0;     ///< boundary particles that became active (drifted in, or their cell did)
   long sub_steps = 0;  ///< SPH steps in all
   long fvm_steps = 0;
   std::size_t peak_particles = 0;

@@ -91,7 +91,8 @@ TEST_CASE("hybrid invariants after every step, and the particle count follows th
   HybridSimulation simulation(s);
   const double spacing = simulation.particle_spacing();
   const GridGeometry& g = simulation.fvm().geometry();
-  long checked_steps = 0;
+  long checked_steps = 0, laid_checked = 0;
+  std::int64_t first_new_id = 0;  // ids from here on were laid at the last region update
   const auto check = [&](const HybridSimulation& sim, double dt) {
     const ParticleView p = *sim.particles();
     const std::vector<std::int8_t>& region = sim.cell_regions();
@@ -103,13 +104,17 @@ TEST_CASE("hybrid invariants after every step, and the particle count follows th
       positions.insert({std::llround(p.position_x[n] / (1e-9 * spacing)),
                         std::llround(p.position_y[n] / (1e-9 * spacing))});
       if (p.region[n] == kBoundary) {
-        // The ring was laid on the lattice of a boundary cell and drifted with its frozen
-        // velocity for dt: undo the drift and it sits exactly on a site of a boundary cell.
+        // A boundary particle was in a boundary cell at the region update and drifted with its
+        // frozen velocity for dt: undo the drift and it is there again; one laid at this update
+        // (an id past every earlier one) sits exactly on a site of the lattice.
         const double x = p.position_x[n] - dt * p.velocity_x[n];
         const double y = p.position_y[n] - dt * p.velocity_y[n];
-        const double kx = x / spacing - 0.5, ky = y / spacing - 0.5;
-        REQUIRE(std::abs(kx - std::round(kx)) < 1e-6);
-        REQUIRE(std::abs(ky - std::round(ky)) < 1e-6);
+        if (p.id[n] >= first_new_id) {
+          const double kx = x / spacing - 0.5, ky = y / spacing - 0.5;
+          REQUIRE(std::abs(kx - std::round(kx)) < 1e-6);
+          REQUIRE(std::abs(ky - std::round(ky)) < 1e-6);
+          ++laid_checked;
+        }
         const long cell = hybrid::containing_cell(g, x, y);
         REQUIRE(cell >= 0);
         REQUIRE(region[static_cast<std::size_t>(cell)] ==
@@ -126,6 +131,7 @@ TEST_CASE("hybrid invariants after every step, and the particle count follows th
     REQUIRE(ids.size() == p.count);
     REQUIRE(positions.size() == p.count);
     ++checked_steps;
+    first_new_id = *ids.rbegin() + 1;
   };
   // The seed code's fixed FVM step of 1e-3.
   const auto step_by = [&](int steps) {
@@ -156,6 +162,7 @@ TEST_CASE("hybrid invariants after every step, and the particle count follows th
             << count_ratio << " (area ratio " << radius_ratio * radius_ratio << "), "
             << checked_steps << " steps checked\n";
   CHECK(checked_steps > 10);
+  CHECK(laid_checked > 0);  // the lattice was checked on some
   // A band around the shock grows with its perimeter (ratio ~ R2/R1); a filled disc would grow
   // with the area (R2/R1)^2.
   CHECK(count_ratio < 1.25 * radius_ratio);

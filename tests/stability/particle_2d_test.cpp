@@ -259,10 +259,11 @@ void note(PostShock& worst, double rho, double p, double u) {
 }  // namespace
 
 // Fails, by less: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9:
-// density 2.7 %, pressure 4.0 % and velocity 3.9 % off the post-shock state (2 % asked; 2.5,
-// 3.4 and 4.5 % before the inflow end x = 0, where the rarefaction left, was held off the
-// active particles, HybridSimulation::hold_inflow_sides); the
-// particle region leaves with the shock (800 particles beyond x = 0.9 at most, none at the end).
+// density 4.2 %, pressure 2.9 % and velocity 2.9 % off the post-shock state (2 % asked; with
+// the boundary ring laid anew every step, before the particles kept their places, 2.7, 4.0 and
+// 3.9 %; 2.5, 3.4 and 4.5 % before the inflow end x = 0, where the rarefaction left, was held
+// off the active particles, HybridSimulation::hold_inflow_sides); the
+// particle region leaves with the shock (784 particles beyond x = 0.9 at most, none at the end).
 // Before the boundary ring went on beyond open sides (HybridSimulation::lay_outflow_ring) the
 // particles at the end had half a kernel of neighbours: 38 %, 50 % and 71 % off, and 592
 // particles stayed. [!mayfail] until the post-shock state is within 2 %.

@@ -112,11 +112,14 @@ TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
 //           Test 5 streams in through its left end at 19.6 and frozen particles supply no
 //           inflow: the left half empties (L1 5.7, 0.5 % of the mass leaves), so SPH is checked
 //           for stability only there.
-//   hybrid  L1 of the coarse cells 8.89e-3, 7.83e-2, 8.54e-2, 0.103, 1.83; the balance through
-//           the ends, largest of mass, momentum and energy, 1.5e-7, 1.10e-2, 1.7e-8, 2.8e-5,
-//           2.9e-7: not round-off as in a closed box, because the SPH region and its
+//   hybrid  L1 of the coarse cells 9.03e-3, 5.39e-2, 9.65e-2, 0.112, 1.04; the balance through
+//           the ends, largest of mass, momentum and energy, 5.0e-8, 1.61e-2, 8.7e-9, 1.45e-5,
+//           2.6e-9: not round-off as in a closed box, because the SPH region and its
 //           disturbances of the quiet gas reach the end cells and change the FVM's fluxes
-//           there. Test 5 streams in through x = 1 at Mach 1.9, where its right shock arrives:
+//           there. (Before the particles kept their places from one FVM step to the next
+//           (HybridSimulation::update_particles; the boundary ring was laid anew on the lattice
+//           every step): L1 8.89e-3, 7.83e-2, 8.54e-2, 0.103, 1.83, balance 1.5e-7, 1.10e-2,
+//           1.7e-8, 2.8e-5, 2.9e-7.) Test 5 streams in through x = 1 at Mach 1.9, where its right shock arrives:
 //           before the active particles were held off inflow sides
 //           (HybridSimulation::hold_inflow_sides) the gas drained from the inflow end (cells at
 //           density 1.2 instead of 6.0) and the balance was 0.131 off, with L1 1.43; the end is
@@ -132,11 +135,11 @@ struct Expected {
   double hybrid_l1;     ///< regression guard
   double hybrid_balance;
 };
-constexpr Expected k_expected[] = {{6.7e-3, 1.16e-2, 2.0e-7},
-                                   {2.3e-2, 0.102, 1.5e-2},
-                                   {0.11, 0.111, 2.3e-8},
-                                   {0.128, 0.134, 3.7e-5},
-                                   {0.0, 2.38, 3.8e-7}};
+constexpr Expected k_expected[] = {{6.7e-3, 1.17e-2, 6.5e-8},
+                                   {2.3e-2, 7.0e-2, 2.1e-2},
+                                   {0.11, 0.125, 1.1e-8},
+                                   {0.128, 0.146, 1.9e-5},
+                                   {0.0, 1.35, 3.4e-9}};
 
 TEST_CASE("SPH on Toro's five Riemann problems, in x and y", "[stability][sph]") {
   for (int k = 0; k < 5; ++k) {
@@ -174,10 +177,11 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 
 // Issue 4's requirement on the hybrid (tests/hybrid/hybrid_sod_test.cpp): more accurate than the
 // FVM alone on the hybrid's coarse grid. Measured, L1 density hybrid vs coarse FVM (50 cells;
-// 60 for test 3): 8.89e-3 vs 7.77e-3, 7.83e-2 vs 1.42e-2, 8.54e-2 vs 0.165, 0.103 vs 0.190,
-// 1.83 vs 0.972 (1.43 before inflow sides were held, with the inflow end drained; before the
-// gap fill worked across the periodic sides: 1.26e-2, 7.80e-2, 0.107, 0.102, 1.36): tests 1,
-// 2 and 5 fail (the hybrid is worse than its own coarse grid alone; in test 1 the conservative
+// 60 for test 3): 9.03e-3 vs 7.77e-3, 5.39e-2 vs 1.42e-2, 9.65e-2 vs 0.165, 0.112 vs 0.190,
+// 1.04 vs 0.972 (with the ring laid anew every step: 8.89e-3, 7.83e-2, 8.54e-2, 0.103, 1.83;
+// 1.43 on test 5 before inflow sides were held, with the inflow end drained; before the gap
+// fill worked across the periodic sides: 1.26e-2, 7.80e-2, 0.107, 0.102, 1.36): tests 1, 2
+// and 5 fail (the hybrid is worse than its own coarse grid alone; in test 1 the conservative
 // deposit's cell noise on the plateaus, in 2 SPH's near-vacuum, in 5 its overshoot behind the
 // right shock), hence [!mayfail] until the coupling meets it.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",

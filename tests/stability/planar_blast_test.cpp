@@ -1,15 +1,16 @@
 // The hybrid on a planar blast off a wall: the 1D analogue of the paper's blasts, a strip of gas
 // (rho = 1, p = 1) with a layer x < 0.02 at p = 1000 against a reflecting wall at x = 0. The
-// shock runs out along x and weakens (Mach ~ 20 at first, ~ 6 at t = 0.25), with the steep
+// shock runs out along x and weakens (Mach ~ 20 at first, ~ 4.5 at t = 0.5), with the steep
 // post-shock profile of a blast behind it: what the hybrid's thin SPH band must carry in the 1 kt
 // and 10 kt scenes, without the second dimension to hide its errors in.
 //
 // Reference: the FVM on the particle spacing (cells four times finer than the hybrid's), averaged
-// onto the coarse cells. Two bounds that any sound coupling meets: no density above the
+// onto the coarse cells. Three checks that a sound coupling meets: no density above the
 // strong-shock limit (gamma + 1) / (gamma - 1) = 6 (a single shock into gas at rest, expanding
-// flow behind it: nothing compresses the gas further), and coarse cells no further from the
-// reference than the coarse FVM alone (the FVM and SPH alone both meet it: the coarse FVM's L1 is
-// 8.4e-2 and SPH on the particle spacing puts its peak within 0.4 % of the reference's).
+// flow behind it: nothing compresses the gas further), coarse cells no further from the
+// reference than the coarse FVM alone, and the shock within one coarse cell of the reference's.
+// (SPH alone on the particle spacing, measured in a longer strip at t = 0.25: peak within 0.4 %
+// of the reference's, shock 1.3 % behind.)
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -26,9 +27,9 @@ using namespace blast::stability;
 
 namespace {
 
-constexpr double kLength = 2.5;       // the shock is at x = 1.84 at the end
-constexpr double kCoarseCell = 0.01;  // 250 x 4 coarse cells; particles of 0.0025
-constexpr double kEndTime = 0.25;
+constexpr double kLength = 3.5;       // the shock is at x = 2.96 at the end
+constexpr double kCoarseCell = 0.01;  // 350 x 4 coarse cells; particles of 0.0025
+constexpr double kEndTime = 0.5;
 
 Scene planar_blast(Method method, double cell_size) {
   Scene s;
@@ -91,22 +92,20 @@ std::vector<double> run_fvm(double cell_size) {
 
 }  // namespace
 
-// Measured (two threads): the hybrid's coarse cells L1 0.670 against the coarse FVM's 5.70e-2;
-// a density of 13.2 on the particles (reference peak 4.57 on the coarse cells); the shock at
-// 1.870 against 1.841, three coarse cells ahead. Behind the shock the SPH band is noisy from
-// t ~ 0.05 (in a longer strip: the particles' profile dips 20 % two cells behind the shock and
-// peaks at the band's inner edge), and the noise feeds on itself: the flags see it, cells leave
-// and re-enter the band (by t = 0.5, 96,704 particles injected where the shock's advance needs
-// about 18,400) and each re-entry replaces SPH's state with the coarse FVM's. Run on to
-// t = 0.5 the hybrid stops with a negative pressure (density 10.95 next to it). With the
-// module's defaults (thresholds 0.05, 2 + 2 cells, expanding cells flagged) the band covers the
-// whole compressed layer: densest 5.13 and the shock within 0.97 cells, but L1 0.250. Tried
-// and not enough (session notes of 18 Dec 2026): hysteresis on leaving the band, lighter
-// injected particles (mass splitting), the ring laid from the step's start state, the budget
-// match of the normal momentum at the mirror. [!mayfail] until the coupling meets all three.
+// Measured (two threads) at t = 0.5: the hybrid's coarse cells L1 6.01e-2 against the coarse
+// FVM's 7.35e-2; densest particle 4.41 (reference peak 4.15 on the coarse cells); the shock at
+// 2.96378 against 2.96377. At t = 0.25 (x in [0, 2.5]): 5.62e-2 against 5.70e-2, 4.87, 0.2
+// cells behind.
+// This test was written failing: before the particles kept their places from one FVM step to
+// the next (HybridSimulation::update_particles), with the boundary ring laid anew on the
+// lattice every step and re-entering cells laid anew from the coarse FVM, at t = 0.25 the L1
+// was 0.670, particles reached 13.2 and the shock ran three cells ahead, and the run stopped
+// with a negative pressure just after t = 0.5 (in a strip of length 4). (With the module's
+// defaults then, thresholds 0.05, 2 + 2 cells, expanding cells flagged, at t = 0.25: densest
+// 5.13, 0.97 cells ahead, L1 0.250.)
 TEST_CASE("hybrid: a planar blast off a wall stays below the strong-shock compression and as "
           "close to the reference as the coarse FVM",
-          "[stability][hybrid][!mayfail]") {
+          "[stability][hybrid]") {
   const double spacing = kCoarseCell / 4;
   const std::vector<double> fine = run_fvm(spacing);
   const std::vector<double> coarse_fvm = run_fvm(kCoarseCell);
