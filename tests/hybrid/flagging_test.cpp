@@ -119,7 +119,8 @@ TEST_CASE("dilation and erosion equal brute force across periodic, mirror and ou
 // The gap between two active patches of a shock tube four cells high and periodic across (as
 // Sod's rarefaction tail and contact): the closing fills it. When the erosion took every side
 // as outflow, each cell of the strip was near a side and no gap was ever closed; hybrid Sod's
-// L1 was 7.7e-3, with the frozen rings between the patches, and is 3.5e-3 now.
+// L1 was 7.7e-3, with the frozen rings between the patches, and 3.5e-3 after the fix (3.3e-3
+// since the particles keep their places from step to step).
 TEST_CASE("gap fill closes gaps along a thin periodic strip, not towards an outflow end",
           "[hybrid]") {
   const int nx = 60, ny = 4;

@@ -26,9 +26,10 @@ double relative_change(double now, double start) {
 
 }  // namespace
 
-// Issue 4's requirement. Measured 2.6 % inside (SPH alone at the same spacing: 2.5 %); it was
-// 3.3 % while the conservative deposit skipped the cells the blast centre's few particles
-// cover (see HybridSimulation::deposit).
+// Issue 4's requirement. Measured 2.4 % inside (SPH alone at the same spacing: 2.5 %; 2.6 %
+// while the boundary ring was laid anew every step); it was 3.3 % while the conservative
+// deposit skipped the cells the blast centre's few particles cover (see
+// HybridSimulation::deposit).
 TEST_CASE("hybrid Sedov: shock radius within 3% of Sedov-Taylor", "[hybrid][sedov]") {
   const Scene s = testing::hybrid_sedov_quarter();
   HybridSimulation simulation(s);

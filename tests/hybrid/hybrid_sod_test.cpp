@@ -96,8 +96,9 @@ double coarse_fvm_sod_l1() {
 
 }  // namespace
 
-// Issue 4's accuracy requirement. Measured: hybrid 3.47e-3 (primitive-average deposit 3.58e-3),
-// SPH alone 3.22e-3 (1.08x), coarse FVM alone 5.69e-3; 2,944 particles at most. Before the
+// Issue 4's accuracy requirement. Measured: hybrid 3.28e-3 (primitive-average deposit 3.35e-3),
+// SPH alone 3.22e-3 (1.02x), coarse FVM alone 5.69e-3; 2,944 particles at most (3.47e-3 and
+// 3.58e-3 while the boundary ring was laid anew on the lattice every step). Before the
 // regions' gap fill worked in a strip periodic across (coupling_regions.hpp) the SPH region
 // broke into patches with frozen rings between the rarefaction's tail and the contact, and the
 // hybrid was 7.7e-3, worse than either method alone.
@@ -123,7 +124,7 @@ TEST_CASE("hybrid Sod: the waves cross the coupling boundary without sending out
   std::cout << "hybrid Sod: largest relative density deviation in the undisturbed gas "
             << hybrid.quiet_gas_deviation << "\n";
   // Stated amplitude: 0.5 % of the local density, 1/200 of Sod's smallest jump (the shock's
-  // 112 %). Measured 1.4e-3 (the quiet gas next to the ring, where SPH's summation density
-  // meets the lattice laid anew each step).
+  // 112 %). Measured 5.3e-4 (1.4e-3 while the ring was laid anew on the lattice every step:
+  // the quiet gas next to it, where SPH's summation density met the fresh lattice).
   CHECK(hybrid.quiet_gas_deviation < 5e-3);
 }
