@@ -28,7 +28,8 @@ constexpr long kMaxSubSteps = 100000;
 
 /// A boundary cell whose particles hold less than this fraction of its FVM mass (the gas has
 /// drifted out of it, into the active cells) is laid anew on the lattice. Measured on the planar
-/// blast (update_particles): 0.3 -> L1 0.134, 0.5 -> 0.080, 0.8 -> 0.154.
+/// blast of update_particles' comment (a strip of length 4, t = 0.25): 0.3 -> coarse-cell L1
+/// 0.134, 0.5 -> 0.080, 0.8 -> 0.154 (coarse FVM alone 0.084).
 constexpr double kRefillFraction = 0.5;
 
 hybrid::FlagCriteria flag_criteria(const Scene& scene) {
@@ -198,9 +199,10 @@ bool HybridSimulation::streams_in(int i, int j, int side) const {
 }
 
 // Where the gas streams in through an open side, the active particles stay boundary_width cells
-// away from it: those cells are SPH boundary cells, whose frozen particles are laid anew from
-// the FVM every step and drift in with the gas (joining the active ones when they reach an
-// active cell), so the FVM's inflow condition feeds the particle region. Active particles at
+// away from it: those cells are SPH boundary cells, whose frozen particles take the FVM state
+// every step and drift in with the gas (joining the active ones when they reach an active
+// cell; the cell is laid anew on the lattice once it has emptied below kRefillFraction of its
+// FVM mass), so the FVM's inflow condition feeds the particle region. Active particles at
 // the side itself have nothing upstream of them - no particle enters behind them, and the ring
 // beyond the side is laid only where the gas leaves (lay_outflow_ring) - so the gas drained
 // away from the side: in Toro's test 5 (inflow at Mach 1.9 at x = 1) the cells at the inflow end
@@ -254,10 +256,11 @@ double HybridSimulation::stable_time_step() {
 // the same mass; the lattice particles laid next to them held 4.6 times their mass, those that
 // drifted in joined them, and as the band moved on every step re-laid the coarse FVM's state
 // where SPH's had been. On a planar blast off a wall (tests/stability/planar_blast_test.cpp,
-// the blast scenes' coupling) the coarse cells' L1 density was 0.574 at t = 0.25 against the
-// coarse FVM alone's 0.084, with particles at 7.0 (the strong-shock limit is 6) and the run
-// non-physical at t = 0.5; with the particles kept: 0.080, 4.84, and the shock within 0.1 % of
-// the reference to t = 0.75 (the session notes of 18 Dec 2026 list the variants measured).
+// the blast scenes' coupling) the coarse cells' L1 density was 0.670 at t = 0.25 against the
+// coarse FVM alone's 0.057, with particles at 13.2 (the strong-shock limit is 6), the shock
+// three cells ahead and the run non-physical just after t = 0.5; with the particles kept:
+// 0.056, 4.87 and 0.2 cells, and at t = 0.5 0.060 against 0.073 with the shock on the
+// reference's (the session notes of 18 Dec 2026 list the variants measured).
 // During the sub-steps the boundary particles drift with their frozen velocity
 // (GsphSolver::set_coupled), so that they follow the active particles they support instead of
 // opening a gap upstream of them; one that drifted into an active cell joins the active ones.
@@ -368,7 +371,7 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
 // the edge cells, the flags saw it, and the SPH region never left with a shock that had gone
 // out (hybrid Sod through an open end: the post-shock state 38 % off in the last cells, 592
 // particles still there). These particles only support the ones inside: they are frozen, are
-// not deposited, and are laid anew every step as the ring is.
+// not deposited, and are laid anew every step.
 void HybridSimulation::lay_outflow_ring(const std::vector<std::int8_t>& new_region,
                                         sph::ParticleArrays& p) {
   const GridGeometry& g = fvm_.geometry();
