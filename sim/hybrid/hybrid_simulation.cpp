@@ -530,8 +530,11 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
 // A restart: the grid, its regions and the particles as saved. Everything the next step reads
 // is in the state: the conserved cells (primitives are recomputed from them before use), the
 // regions the particles were laid for, and the particles in their saved order with their h.
-// The next id is one past the largest saved one: the newest particles are always the boundary
-// ring laid at the last step, which is in the state.
+// The next id is one past the largest saved one. (While the ring was laid anew every step its
+// particles were the newest and always in the state. Now the newest lattice may have gone
+// before the save - laid in a cell that the band left at the next step - and a resumed run then
+// numbers later particles from a lower id than the uninterrupted run: the same physics, which
+// reads no ids, with other ids. Saving the next id in the state would close this.)
 void HybridSimulation::restore(const StateSnapshot& snapshot) {
   if (!snapshot.grid) throw std::runtime_error("the state has no grid to restore the hybrid from");
   const StateSnapshot::Grid& s = *snapshot.grid;
