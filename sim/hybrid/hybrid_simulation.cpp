@@ -55,6 +55,20 @@ FvmParams coarse_params(const Scene& scene) {
   return scene.fvm;
 }
 
+/// Particle n takes the gas state q: velocity, density, pressure, specific energy and sound
+/// speed. The sound speed is read by the pair forces (the strong-shock test, the
+/// reconstruction's levers, conduction), and for a boundary particle it must be its FVM
+/// state's: the EOS pass (active particles only) does not set it. (The ring once had 0 there.)
+void take_gas_state(sph::ParticleArrays& p, std::size_t n, const Primitive& q,
+                    const IdealGas& gas) {
+  p.vx[n] = q.velocity_x;
+  p.vy[n] = q.velocity_y;
+  p.density[n] = q.density;
+  p.pressure[n] = q.pressure;
+  p.energy[n] = gas.specific_internal_energy(q.density, q.pressure);
+  p.sound_speed[n] = gas.sound_speed(q.density, q.pressure);
+}
+
 /// Appends a particle on the lattice; h = eta dx_SPH until the solver's pilot density sets it.
 void append_particle(sph::ParticleArrays& p, std::int64_t id, double x, double y,
                      const Primitive& q, double mass, double gamma, std::int8_t region,
@@ -64,17 +78,9 @@ void append_particle(sph::ParticleArrays& p, std::int64_t id, double x, double y
   p.id[n] = id;
   p.x[n] = x;
   p.y[n] = y;
-  p.vx[n] = q.velocity_x;
-  p.vy[n] = q.velocity_y;
   p.mass[n] = mass;
-  p.energy[n] = q.pressure / ((gamma - 1.0) * q.density);
   p.region[n] = region;
-  p.density[n] = q.density;
-  p.pressure[n] = q.pressure;
-  // Read by the pair forces (the strong-shock test, the reconstruction's levers, conduction):
-  // a boundary particle's must be its FVM state's, which the EOS pass (active particles only)
-  // does not set. (The ring once had 0 here.)
-  p.sound_speed[n] = IdealGas{gamma}.sound_speed(q.density, q.pressure);
+  take_gas_state(p, n, q, IdealGas{gamma});
   p.h[n] = smoothing_length;
 }
 
@@ -313,14 +319,8 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
       p.region[n] = kActive;  // last step's injected ones too
       continue;
     }
-    const Primitive s = hybrid::interpolate_primitive(g, q, p.x[n], p.y[n]);
     p.region[n] = kBoundary;
-    p.vx[n] = s.velocity_x;
-    p.vy[n] = s.velocity_y;
-    p.density[n] = s.density;
-    p.pressure[n] = s.pressure;
-    p.energy[n] = s.pressure / ((gamma - 1.0) * s.density);
-    p.sound_speed[n] = fvm_.gas().sound_speed(s.density, s.pressure);  // see append_particle
+    take_gas_state(p, n, hybrid::interpolate_primitive(g, q, p.x[n], p.y[n]), fvm_.gas());
   }
   counters_.removed += left_sph;
   p.compact(keep, p.size());
