@@ -111,6 +111,7 @@ std::string summary(const std::string& path, const LoadedState& s) {
         {"smoothing_length", &p->smoothing_length}};
     for (const auto& [name, values] : fields) out << field_line(name, range_text(*values));
     out << field_line("id", range_text(p->id));
+    if (p->next_id) out << field_line("next id", std::to_string(*p->next_id));
     out << field_line("region",
                       region_counts(p->region, {{1, "boundary"}, {2, "active"}, {3, "injected"}}));
   } else {

@@ -492,8 +492,10 @@ std::optional<GridView> HybridSimulation::grid() const {
 }
 
 std::optional<ParticleView> HybridSimulation::particles() const {
-  if (!sph_) return ParticleView{};
-  return sph::particle_view(sph_->particles(), sph_->real_count());
+  ParticleView view;
+  if (sph_) view = sph::particle_view(sph_->particles(), sph_->real_count());
+  view.next_id = next_id_;
+  return view;
 }
 
 std::vector<PlanItem> HybridSimulation::plan() const {
@@ -530,11 +532,10 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
 // A restart: the grid, its regions and the particles as saved. Everything the next step reads
 // is in the state: the conserved cells (primitives are recomputed from them before use), the
 // regions the particles were laid for, and the particles in their saved order with their h.
-// The next id is one past the largest saved one. (While the ring was laid anew every step its
-// particles were the newest and always in the state. Now the newest lattice may have gone
-// before the save - laid in a cell that the band left at the next step - and a resumed run then
-// numbers later particles from a lower id than the uninterrupted run: the same physics, which
-// reads no ids, with other ids. Saving the next id in the state would close this.)
+// The next id is the saved one (/particles attribute next_id), or one past the largest saved
+// id in a state written without it. (The newest particles may have gone before the save - a
+// lattice laid in a cell that the band left at the next step - so the largest saved id alone
+// would number later particles differently from the uninterrupted run.)
 void HybridSimulation::restore(const StateSnapshot& snapshot) {
   if (!snapshot.grid) throw std::runtime_error("the state has no grid to restore the hybrid from");
   const StateSnapshot::Grid& s = *snapshot.grid;
@@ -556,13 +557,13 @@ void HybridSimulation::restore(const StateSnapshot& snapshot) {
   region_ = s.region;
   sub_cycle_problem_.clear();
 
-  next_id_ = 0;
+  next_id_ = snapshot.particles ? snapshot.particles->next_id.value_or(0) : 0;
   if (!snapshot.particles || snapshot.particles->id.empty()) {
     sph_.reset();
     return;
   }
   sph::ParticleArrays p = sph::particles_from_snapshot(*snapshot.particles);
-  next_id_ = *std::max_element(p.id.begin(), p.id.end()) + 1;
+  next_id_ = std::max(next_id_, *std::max_element(p.id.begin(), p.id.end()) + 1);
   if (!sph_) {
     sph_ =
         std::make_unique<sph::GsphSolver>(p, sph_box(scene_), IdealGas{scene_.gamma}, scene_.sph);

@@ -9,7 +9,9 @@
 //                datasets:   density, momentum_x, momentum_y, energy   float64 [ny][nx]
 //                            region int8 [ny][nx] (0 FVM only, 1 SPH boundary, 2 SPH active)
 //                            velocity_x, velocity_y, pressure  float64 [ny][nx], if asked
-//   /particles   datasets:   id int64 [N], position [N][2], velocity [N][2], density, pressure,
+//   /particles   attributes: gamma; next_id int64 (the id the next particle laid gets; the
+//                            hybrid's, which lays particles as it runs)
+//                datasets:   id int64 [N], position [N][2], velocity [N][2], density, pressure,
 //                            internal_energy, mass, smoothing_length float64 [N],
 //                            region int8 [N] (1 boundary, 2 active, 3 injected this step),
 //                            vertex_index int32 [N] = 0..N-1 (the XDMF Polyvertex topology)

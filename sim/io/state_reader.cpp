@@ -281,6 +281,11 @@ LoadedState read_state(hid_t file, const StateReadOptions& options) {
           read_all<double>(file, std::string("/particles/") + k_particle_scalar_fields[k], {n});
     }
     p.region = read_all<std::int8_t>(file, "/particles/region", {n});
+    const hdf5::Group group = hdf5::checked<hdf5::Group>(
+        H5Gopen2(file, "/particles", H5P_DEFAULT), "open group /particles");
+    if (hdf5::has_attribute(group.get(), "/particles", "next_id")) {
+      p.next_id = hdf5::read_integer(group.get(), "/particles", "next_id");
+    }
     snap.particles = std::move(p);
   }
   return s;

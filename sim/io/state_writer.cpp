@@ -96,6 +96,7 @@ void write_particles(hid_t file, const StateRecord& r, const StateWriteOptions& 
   hdf5::Group group = hdf5::checked<hdf5::Group>(
       H5Gcreate2(file, "/particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create /particles");
   hdf5::write_attribute(group.get(), "gamma", r.gamma);
+  if (p.next_id >= 0) hdf5::write_attribute(group.get(), "next_id", p.next_id);
   const hdf5::DatasetOptions data{options.gzip_level, options.checksum};
   const std::size_t n = p.count;
   const Shape vector{static_cast<hsize_t>(n), 2}, scalar{static_cast<hsize_t>(n)};

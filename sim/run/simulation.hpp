@@ -48,6 +48,11 @@ struct ParticleView {
   const double* mass = nullptr;
   const double* smoothing_length = nullptr;
   const std::int8_t* region = nullptr;
+  /// The id the next particle laid will get, where the method lays particles as it runs (the
+  /// hybrid); -1 where it does not. Saved so that a resumed run numbers them as the
+  /// uninterrupted one: the newest particles may be gone by then, so the largest id saved
+  /// does not tell.
+  std::int64_t next_id = -1;
 };
 
 /// A saved state as a method gets it back for a restart (sim/io reads it from a state file):
@@ -70,6 +75,7 @@ struct StateSnapshot {
     std::vector<double> position_x, position_y, velocity_x, velocity_y, density, pressure,
         internal_energy, mass, smoothing_length;
     std::vector<std::int8_t> region;  ///< ParticleRegion
+    std::optional<std::int64_t> next_id;  ///< ParticleView::next_id, where saved
   };
   std::optional<Grid> grid;
   std::optional<Particles> particles;

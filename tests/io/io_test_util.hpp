@@ -110,6 +110,7 @@ inline void require_identical(const StateSnapshot& a, const StateSnapshot& b) {
     CHECK(same_bits(p.mass, q.mass));
     CHECK(same_bits(p.smoothing_length, q.smoothing_length));
     CHECK(p.region == q.region);
+    CHECK(p.next_id == q.next_id);
   }
 }
 

@@ -232,6 +232,48 @@ enabled = true
 )";
 }
 
+/// A weak pulse under the hybrid: the band is laid around it, grows, shrinks and goes as the
+/// pulse weakens below the thresholds (particles at 0.15 of the end time, none from 0.57). At
+/// the second output (t = 0.3) the newest particles are gone: 3904 particles, ids below 3904,
+/// and the next id 4992, so a resumed run that counted on from the largest saved id gave the
+/// particles laid at t = 0.45 other ids than the uninterrupted run.
+std::string hybrid_pulse_text() {
+  return R"([scene]
+name = "io-hybrid-pulse"
+method = "hybrid"
+
+[domain]
+x = [-1.0, 1.0]
+y = [-1.0, 1.0]
+cell_size = 0.1
+boundary = "outflow"
+
+[ambient]
+density = 1.0
+pressure = 1.0
+
+[[region]]
+shape = "circle"
+center = [0.0, 0.0]
+radius = 0.3
+density = 1.0
+pressure = 1.3
+
+[time]
+end = 0.6
+
+[output]
+times = [0.15, 0.3, 0.45]
+progress = false
+
+[probes]
+enabled = false
+
+[states]
+enabled = true
+)";
+}
+
 /// Runs the SPH (or hybrid) scene uninterrupted, then stopped (at its second output, or after
 /// step 5) and resumed, and requires the two series of states to be bit-identical.
 template <class Method = SphSimulation>
@@ -281,6 +323,9 @@ TEST_CASE("a hybrid run stopped and resumed ends bit-identical", "[io][hybrid]")
   }
   SECTION("stopped between outputs") {
     check_sph_resume<HybridSimulation>(hybrid_blast_text(), "io-hybrid-step", false);
+  }
+  SECTION("a pulse whose particles come and go, stopped at an output") {
+    check_sph_resume<HybridSimulation>(hybrid_pulse_text(), "io-hybrid-pulse", true);
   }
 }
 
