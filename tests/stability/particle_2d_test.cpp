@@ -266,7 +266,10 @@ void note(PostShock& worst, double rho, double p, double u) {
 // particle region leaves with the shock (784 particles beyond x = 0.9 at most, none at the end).
 // Before the boundary ring went on beyond open sides (HybridSimulation::lay_outflow_ring) the
 // particles at the end had half a kernel of neighbours: 38 %, 50 % and 71 % off, and 592
-// particles stayed. [!mayfail] until the post-shock state is within 2 %.
+// particles stayed. [!mayfail] until the post-shock state is within 2 %. The disturbance comes
+// from the particle band around the contact, not from the end: at t = 0.3 and 0.4 the cells
+// there are 5-8 % off in pressure (the FVM alone: within 0.5 %), and the waves it sends run out
+// through x > 0.9 (measured 18 Dec 2026).
 TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region with it",
           "[stability][hybrid][!mayfail]") {
   const Scene s = sod_leaving(Method::hybrid);
