@@ -192,10 +192,10 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 // (an experiment, not kept) gave test 1 6.05e-3 (passes) and tests 3 and 4 8.57e-2 and 9.63e-2,
 // but test 2 6.4e-2, test 5 1.11 and the planar blast (planar_blast_test.cpp) 0.085 against
 // 0.060 at t = 0.5. In test 5 the cells follow the particles, whose plateaus are off by up to
-// 5 % (13.6-14.8 for 14.28 between the left shock and the contact, 29.4-31.2 for 31.04 behind the
-// right shock). flag_expanding = false (no particles in the rarefactions) makes tests 2, 3, 4 better
-// (1.42e-2 = the FVM's, 7.98e-2, 9.66e-2) but hybrid Sod worse than its coarse FVM (6.6e-3 vs
-// 5.7e-3) and LeBlanc non-physical at step 12, so the default keeps them.
+// 5 % (13.6-14.8 for 14.28 between the left shock and the contact, 29.4-31.2 for 31.04 behind
+// the right shock). flag_expanding = false (no particles in the rarefactions) makes tests 2, 3
+// and 4 better (1.42e-2 = the FVM's, 7.98e-2, 9.66e-2) but hybrid Sod worse than its coarse FVM
+// (6.6e-3 vs 5.7e-3) and LeBlanc non-physical at step 12, so the default keeps them.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
