@@ -3,10 +3,11 @@
 // The HLLC row repeats, operation for operation, the part of riemann/hllc.cpp that nearly every
 // face of a CTU sweep takes: the PVRS star-pressure estimate (Toro eq. 9.20) where it is trusted,
 // pressure-based wave speeds (eqs. 10.59-10.61) that come out ordered (S_L < S_R), the contact
-// speed (eq. 10.37) and the star fluxes (eqs. 10.38-10.39). Written with selects instead of early
-// returns, the loop vectorises (square roots and divisions included: this file is compiled with
-// -fno-math-errno). The faces that need the two-rarefaction or two-shock estimate, or whose fan
-// inverts, are flagged and handed to hllc_flux, so they get its result by construction.
+// speed (eq. 10.37) - these three from riemann/hllc_lanes.hpp, which GSPH's pair batches share -
+// and the star fluxes (eqs. 10.38-10.39). Written with selects instead of early returns, the loop
+// vectorises (square roots and divisions included: this file is compiled with -fno-math-errno).
+// The faces that need the two-rarefaction or two-shock estimate, or whose fan inverts, are
+// flagged and handed to hllc_flux, so they get its result by construction.
 //
 // Keep this in step with riemann/hllc.cpp: `fvm_bit_check hllc` compares the two on random
 // states (tools/bench/fvm_bit_check.cpp).
@@ -18,17 +19,10 @@
 
 #include "riemann/exact.hpp"
 #include "riemann/hllc.hpp"
+#include "riemann/hllc_lanes.hpp"
 
 namespace blast {
 namespace {
-
-/// Sound speed of one side, as hllc.cpp's make_side. Computed on both sides of its choice: GCC
-/// does not move a sqrt or a division under a condition into a vector loop (it might trap), so
-/// the choice must be a select of values.
-inline double side_sound_speed(double density, double pressure, double gamma) {
-  const double sound_if_positive = std::sqrt(gamma * pressure) / std::sqrt(density);
-  return (density > 0.0) & (pressure > 0.0) ? sound_if_positive : 0.0;
-}
 
 /// rho E = p / (gamma - 1) + rho (u_n^2 + u_t^2) / 2, as make_side.
 inline double side_total_energy(double density, double normal_velocity, double tangential_velocity,
@@ -59,34 +53,13 @@ void hllc_flux_row(const FaceStateRow& left_row, const FaceStateRow& right_row, 
     // through memory and stop the vectoriser.
 #pragma omp simd reduction(| : any_deferred)
     for (int i = chunk; i < chunk_end; ++i) {
-      const double rho_l = left.density[i], u_l = left.normal_velocity[i];
-      const double p_l = left.pressure[i];
-      const double rho_r = right.density[i], u_r = right.normal_velocity[i];
-      const double p_r = right.pressure[i];
-      const double c_l = side_sound_speed(rho_l, p_l, gamma);
-      const double c_r = side_sound_speed(rho_r, p_r, gamma);
-      // PVRS estimate (eq. 9.20), used where hllc.cpp uses it: pressure ratio <= 2 and the
-      // estimate within [p_min, p_max].
-      const double velocity_jump = u_r - u_l;
-      const double pressure_min = std::min(p_l, p_r);
-      const double pressure_max = std::max(p_l, p_r);
-      const double star_pressure =
-          std::max(0.0, 0.5 * (p_l + p_r) - 0.125 * velocity_jump * (rho_l + rho_r) * (c_l + c_r));
-      const bool pvrs = (pressure_max <= 2.0 * pressure_min) & (pressure_min <= star_pressure) &
-                        (star_pressure <= pressure_max);
-      // Wave speeds (eqs. 10.59-10.61): with p* <= p_max only the lower-pressure side can be a
-      // shock, so its shock factor is the only one computed (the other side's is never used).
-      const bool left_lower = p_l < p_r;
-      const double c_lower = left_lower ? c_l : c_r;
-      const double p_lower = left_lower ? p_l : p_r;
-      const double shock_offset = c_lower * std::sqrt(1.0 + (gamma + 1.0) / (2.0 * gamma) *
-                                                                (star_pressure / p_lower - 1.0));
-      const double left_speed = u_l - (star_pressure <= p_l ? c_l : shock_offset);
-      const double right_speed = u_r + (star_pressure <= p_r ? c_r : shock_offset);
-      left_speeds[i - chunk] = left_speed;
-      right_speeds[i - chunk] = right_speed;
-      // An inverted fan (S_L >= S_R) is hllc.cpp's business.
-      const bool defer = !pvrs | (left_speed >= right_speed);
+      const hllc_lanes::Fan fan =
+          hllc_lanes::common_fan(left.density[i], left.normal_velocity[i], left.pressure[i],
+                                 right.density[i], right.normal_velocity[i], right.pressure[i],
+                                 gamma);
+      left_speeds[i - chunk] = fan.left_speed;
+      right_speeds[i - chunk] = fan.right_speed;
+      const bool defer = fan.defer;
       deferred[i - chunk] = defer;
       any_deferred |= defer;
     }
@@ -97,13 +70,8 @@ void hllc_flux_row(const FaceStateRow& left_row, const FaceStateRow& right_row, 
       const double rho_r = right.density[i], u_r = right.normal_velocity[i];
       const double ut_r = right.tangential_velocity[i], p_r = right.pressure[i];
       const double left_speed = left_speeds[i - chunk], right_speed = right_speeds[i - chunk];
-      // Contact speed, eq. 10.37 as u_L + correction.
-      const double left_mass = rho_l * (left_speed - u_l);
-      const double right_mass = rho_r * (right_speed - u_r);
-      const double mass_difference = left_mass - right_mass;
-      const double contact_correction = (p_r - p_l - right_mass * (u_r - u_l)) / mass_difference;
       const double contact_speed =
-          mass_difference < 0.0 ? u_l + contact_correction : 0.5 * (u_l + u_r);
+          hllc_lanes::contact_speed(rho_l, u_l, p_l, rho_r, u_r, p_r, left_speed, right_speed);
       // hllc_flux's four cases: F_L if 0 <= S_L, F*L if 0 <= S*, F*R if 0 < S_R, else F_R.
       // Side K is the one whose (star) flux is taken; `upwind` means F_K itself.
       // (std::isless: the quiet form of <, which GCC may evaluate under a condition.)

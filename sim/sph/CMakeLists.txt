@@ -12,6 +12,7 @@ target_sources(blast_sim PRIVATE
   mass_splitting.cpp
   neighbour_list.cpp
   outflow_buffer.cpp
+  pair_hllc.cpp
   particle_probes.cpp
   particles.cpp
   sph_params.cpp
@@ -20,5 +21,5 @@ target_sources(blast_sim PRIVATE
 # branches that divide: GCC vectorises them only when sqrt need not set errno and floating-point
 # traps need not be preserved (nothing here reads either). Both flags leave every IEEE result
 # as it is (no reassociation, no contraction); only the vectorisation needs them.
-set_source_files_properties(gsph_forces.cpp TARGET_DIRECTORY blast_sim PROPERTIES
+set_source_files_properties(gsph_forces.cpp pair_hllc.cpp TARGET_DIRECTORY blast_sim PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

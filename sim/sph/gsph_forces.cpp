@@ -9,6 +9,7 @@
 #include "run/simulation.hpp"
 #include "sph/kernels.hpp"
 #include "sph/outflow_buffer.hpp"
+#include "sph/pair_hllc.hpp"
 
 namespace blast::sph {
 namespace {
@@ -151,28 +152,22 @@ ForceCounters ForceLoop::compute(ParticleArrays& p, const NeighbourList& list,
         return reconstruct_pairs<decltype(monotonicity)::value>(steps, lanes);
       });
       fallbacks += block_fallbacks;
-      // Step 4 for all of them at once.
+      // Step 4 for all of them at once, then the pair's own orientation (pair_star).
       double *star_p = buffer.star_p.data(), *star_u = buffer.star_u.data();
       if (exact) {
         buffer.riemann.solve(scheme.gas);
         for (long k = 0; k < lanes; ++k) {
           const StarState solved = buffer.riemann.star(static_cast<std::size_t>(k));
-          star_p[k] = trivial[k] != 0.0 ? trivial_p[k] : solved.pressure;
-          star_u[k] = trivial[k] != 0.0   ? trivial_u[k]
-                      : mirrored[k] != 0.0 ? -solved.velocity
-                                           : solved.velocity;
+          star_p[k] = solved.pressure, star_u[k] = solved.velocity;
         }
       } else {
-        for (long k = 0; k < lanes; ++k) {
-          const OrientedProblem o{{problems.rho_l[k], problems.u_l[k], 0.0, problems.p_l[k]},
-                                  {problems.rho_r[k], problems.u_r[k], 0.0, problems.p_r[k]},
-                                  mirrored[k] != 0.0,
-                                  false};
-          const StarState solved = solve_oriented(o, scheme.riemann, scheme.gas);
-          const StarState star = pair_star(o, solved);
-          star_p[k] = trivial[k] != 0.0 ? trivial_p[k] : star.pressure;
-          star_u[k] = trivial[k] != 0.0 ? trivial_u[k] : star.velocity;
-        }
+        hllc_star_states(problems, lanes, scheme.gas.gamma, star_p, star_u);
+      }
+      for (long k = 0; k < lanes; ++k) {
+        star_p[k] = trivial[k] != 0.0 ? trivial_p[k] : star_p[k];
+        star_u[k] = trivial[k] != 0.0   ? trivial_u[k]
+                    : mirrored[k] != 0.0 ? -star_u[k]
+                                         : star_u[k];
       }
       if (open_sides != nullptr) {
         zero_gradient_at_buffers(p, *open_sides, pair_i, pair_j, lanes, star_p, star_u);

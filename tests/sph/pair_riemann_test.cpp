@@ -1,16 +1,18 @@
 // The batched exact Riemann solver of the pair loop (pair_riemann.hpp) against the FVM's exact
 // solver (Toro's iteration, riemann/exact.cpp): the same star states to the iteration's
 // tolerance over smooth, shock, rarefaction and near-vacuum data; the vacuum cases handed over
-// unchanged; a problem's answer independent of the other problems in its batch; and the inline
-// log against std::log.
+// unchanged; a problem's answer independent of the other problems in its batch; the inline
+// log against std::log; and the batched HLLC star states (pair_hllc.hpp) against hllc.cpp's.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <vector>
 
 #include "riemann/exact.hpp"
+#include "riemann/hllc.hpp"
 #include "sph/fast_exp.hpp"
 #include "sph/fast_log.hpp"
+#include "sph/pair_hllc.hpp"
 #include "sph/pair_riemann.hpp"
 
 using namespace blast;
@@ -128,4 +130,38 @@ TEST_CASE("exp_clamped agrees with std::exp on both signs and clamps", "[sph][ri
   CHECK(exp_clamped(0.0) == 1.0);
   CHECK(std::isfinite(exp_clamped(1000.0)));
   CHECK(exp_clamped(-1000.0) > 0.0);
+}
+
+TEST_CASE("the batched HLLC star states are hllc_star_state's, bit for bit", "[sph][riemann]") {
+  // Every path: PVRS, TSRS and TRRS estimates, inverted fans (strong collisions: hllc.cpp
+  // recomputes the speeds from the exact p*), equal states, near-vacuum data; in batches of odd
+  // sizes, so that chunks end part-full.
+  std::vector<Problem> problems = random_problems(5000, 11);
+  for (double speed : {5.0, 20.0, 100.0}) {  // symmetric and asymmetric collisions
+    problems.push_back({{1.0, speed, 0.0, 1.0}, {1.0, -speed, 0.0, 1.0}});
+    problems.push_back({{1.0, speed, 0.0, 1.0}, {0.125, -0.3 * speed, 0.0, 0.1}});
+  }
+  problems.push_back({{0.7, 0.2, 0.0, 2.0}, {0.7, 0.2, 0.0, 2.0}});
+  for (double gamma : {1.4, 5.0 / 3.0, 1.1}) {
+    for (std::size_t batch : {std::size_t{1}, std::size_t{63}, std::size_t{65}, problems.size()}) {
+      std::vector<double> rho_l, u_l, p_l, rho_r, u_r, p_r;
+      for (std::size_t k = 0; k < batch; ++k) {
+        const Problem& p = problems[k];
+        rho_l.push_back(p.left.density), u_l.push_back(p.left.normal_velocity);
+        p_l.push_back(p.left.pressure), rho_r.push_back(p.right.density);
+        u_r.push_back(p.right.normal_velocity), p_r.push_back(p.right.pressure);
+      }
+      std::vector<double> star_p(batch), star_u(batch);
+      hllc_star_states({rho_l.data(), u_l.data(), p_l.data(), rho_r.data(), u_r.data(),
+                        p_r.data()},
+                       static_cast<long>(batch), gamma, star_p.data(), star_u.data());
+      long differ = 0;
+      for (std::size_t k = 0; k < batch; ++k) {
+        const StarState reference = hllc_star_state(problems[k].left, problems[k].right, gamma);
+        differ += (reference.pressure != star_p[k]) | (reference.velocity != star_u[k]);
+      }
+      INFO("gamma " << gamma << ", batch " << batch);
+      CHECK(differ == 0);
+    }
+  }
 }
