@@ -195,7 +195,12 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 // 5 % (13.6-14.8 for 14.28 between the left shock and the contact, 29.4-31.2 for 31.04 behind
 // the right shock). flag_expanding = false (no particles in the rarefactions) makes tests 2, 3
 // and 4 better (1.42e-2 = the FVM's, 7.98e-2, 9.66e-2) but hybrid Sod worse than its coarse FVM
-// (6.6e-3 vs 5.7e-3) and LeBlanc non-physical at step 12, so the default keeps them.
+// (6.6e-3 vs 5.7e-3) and LeBlanc non-physical at step 12, so the default keeps them. In test 2,
+// 3.05e-2 of the 5.39e-2 is in the four cells at each end, where the gas leaves at Mach 2.7:
+// there the active particles pile up (spacing 0.0025 for 0.005, 20 % lighter; end cells 1.44
+// for 1.0, the next ones 0.82-0.90), which the conservative deposit's per-cell corrections of
+// the particles' masses feed; with the primitive-average deposit the end cells hold 0.997 and
+// test 2's L1 is 2.77e-2.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
