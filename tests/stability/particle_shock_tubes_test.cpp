@@ -198,9 +198,11 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 // (6.6e-3 vs 5.7e-3) and LeBlanc non-physical at step 12, so the default keeps them. In test 2,
 // 3.05e-2 of the 5.39e-2 is in the four cells at each end, where the gas leaves at Mach 2.7:
 // there the active particles pile up (spacing 0.0025 for 0.005, 20 % lighter; end cells 1.44
-// for 1.0, the next ones 0.82-0.90), which the conservative deposit's per-cell corrections of
-// the particles' masses feed; with the primitive-average deposit the end cells hold 0.997 and
-// test 2's L1 is 2.77e-2.
+// for 1.0, the next ones 0.82-0.90). The conservative deposit's correction of the particles
+// feeds it through the velocity shift (HybridSimulation::correct_active_particles): without the
+// shift test 2 is 2.72e-2 (with one mass factor for the whole region instead of one per cell,
+// 6.78e-2), but test 5 then goes non-physical and hybrid Sod is 3.36e-3 for 3.28e-3; with the
+// primitive-average deposit the end cells hold 0.997 and test 2 is 2.77e-2.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
