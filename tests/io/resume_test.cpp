@@ -2,6 +2,8 @@
 // uninterrupted run's (FVM and SPH), whether it stopped at an output time or between outputs.
 #include <catch2/catch.hpp>
 
+#include <string>
+
 #include "io/state_directory.hpp"
 #include "io/state_reader.hpp"
 #include "io_test_util.hpp"
@@ -194,84 +196,35 @@ enabled = true
 )";
 }
 
-/// A small hybrid blast: particles appear, are removed and the ring is laid anew every step.
+/// A hybrid scene on [-1, 1]^2 (cells of 0.1, outflow sides): ambient density 1 at
+/// `ambient_pressure`, a circle of `radius` at density 1 and `charge_pressure`, states at the
+/// output `times` (the values as TOML literals).
+std::string hybrid_circle_text(const std::string& name, const std::string& ambient_pressure,
+                               const std::string& radius, const std::string& charge_pressure,
+                               const std::string& end, const std::string& times) {
+  return "[scene]\nname = \"" + name + "\"\nmethod = \"hybrid\"\n\n" +
+         "[domain]\nx = [-1.0, 1.0]\ny = [-1.0, 1.0]\ncell_size = 0.1\nboundary = \"outflow\"\n\n" +
+         "[ambient]\ndensity = 1.0\npressure = " + ambient_pressure + "\n\n" +
+         "[[region]]\nshape = \"circle\"\ncenter = [0.0, 0.0]\nradius = " + radius +
+         "\ndensity = 1.0\npressure = " + charge_pressure + "\n\n[time]\nend = " + end +
+         "\n\n[output]\ntimes = " + times + "\nprogress = false\n\n" +
+         "[probes]\nenabled = false\n\n[states]\nenabled = true\n";
+}
+
+/// A small hybrid blast: particles are laid as the band moves out with the shock and leave it
+/// behind.
 std::string hybrid_blast_text() {
-  return R"([scene]
-name = "io-hybrid-blast"
-method = "hybrid"
-
-[domain]
-x = [-1.0, 1.0]
-y = [-1.0, 1.0]
-cell_size = 0.1
-boundary = "outflow"
-
-[ambient]
-density = 1.0
-pressure = 0.01
-
-[[region]]
-shape = "circle"
-center = [0.0, 0.0]
-radius = 0.15
-density = 1.0
-pressure = 10.0
-
-[time]
-end = 0.06
-
-[output]
-times = [0.015, 0.03, 0.045]
-progress = false
-
-[probes]
-enabled = false
-
-[states]
-enabled = true
-)";
+  return hybrid_circle_text("io-hybrid-blast", "0.01", "0.15", "10.0", "0.06",
+                            "[0.015, 0.03, 0.045]");
 }
 
 /// A weak pulse under the hybrid: the band is laid around it, grows, shrinks and goes as the
-/// pulse weakens below the thresholds (particles at 0.15 of the end time, none from 0.57). At
-/// the second output (t = 0.3) the newest particles are gone: 3904 particles, ids below 3904,
-/// and the next id 4992, so a resumed run that counted on from the largest saved id gave the
-/// particles laid at t = 0.45 other ids than the uninterrupted run.
+/// pulse weakens below the thresholds (no particle is left from t = 0.57). At the second output
+/// (t = 0.3) the newest particles are gone: 3904 particles, ids below 3904, and the next id
+/// 4992, so a resumed run that counted on from the largest saved id gave the particles laid at
+/// t = 0.45 other ids than the uninterrupted run.
 std::string hybrid_pulse_text() {
-  return R"([scene]
-name = "io-hybrid-pulse"
-method = "hybrid"
-
-[domain]
-x = [-1.0, 1.0]
-y = [-1.0, 1.0]
-cell_size = 0.1
-boundary = "outflow"
-
-[ambient]
-density = 1.0
-pressure = 1.0
-
-[[region]]
-shape = "circle"
-center = [0.0, 0.0]
-radius = 0.3
-density = 1.0
-pressure = 1.3
-
-[time]
-end = 0.6
-
-[output]
-times = [0.15, 0.3, 0.45]
-progress = false
-
-[probes]
-enabled = false
-
-[states]
-enabled = true
-)";
+  return hybrid_circle_text("io-hybrid-pulse", "1.0", "0.3", "1.3", "0.6", "[0.15, 0.3, 0.45]");
 }
 
 /// Runs the SPH (or hybrid) scene uninterrupted, then stopped (at its second output, or after
