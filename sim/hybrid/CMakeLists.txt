@@ -1,3 +1,3 @@
 target_sources(blast_sim PRIVATE flagging.cpp coupling_regions.cpp grid_transfer.cpp
                                  injection_map.cpp hybrid_params.cpp hybrid_simulation.cpp
-                                 hybrid_deposit.cpp hybrid_probes.cpp)
+                                 hybrid_deposit.cpp hybrid_probes.cpp budget_mixing.cpp)

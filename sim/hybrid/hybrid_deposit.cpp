@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "hybrid/budget_mixing.hpp"
 #include "hybrid/grid_transfer.hpp"
 #include "hybrid/hybrid_simulation.hpp"  // the class; this file defines its step 7
 #include "hybrid/injection_map.hpp"
@@ -87,11 +88,44 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
 // The SPH and FVM totals of the active region differ a little every step (the FVM's fluxes
 // through the region's edge are the conservation law's word; SPH gives the shape inside). The
 // difference of each conserved quantity is given back to the cells where the SPH value differs
-// from the FVM's in the needed direction, in proportion to that difference: every cell ends
-// between its SPH and its FVM value (so density and energy stay positive), cells where the two
-// agree (the quiet gas) are not touched, and the totals equal the FVM's to round-off. (A uniform
-// rescaling of the region instead changes the quiet gas a little and the normalised flags see
-// it: the SPH region then spread over a whole Sedov box.)
+// from the FVM's in the needed direction, in proportion to that difference: each cell's value
+// ends between the one it had and the FVM's, cells where the two agree (the quiet gas) are not
+// touched, and the totals equal the FVM's to round-off. (A uniform rescaling of the region
+// instead changes the quiet gas a little and the normalised flags see it: the SPH region then
+// spread over a whole Sedov box.)
+//
+// Mass first, and the mass given or taken is gas: taken from a cell, it is the cell's own gas
+// (its momentum and energy go in proportion); given to it, the FVM's gas (with the FVM state's
+// momentum and energy per unit mass). Then the momentum and energy budgets are given back,
+// measured from those states. Before, the mass was given alone and the momentum and energy
+// budgets on their own; a signed budget can cancel where the mass budget does not: in Toro's
+// test 2 the gas leaves both ends of the tube at -2 and +2, the boundary layer had laid 14-17 %
+// too much mass into cells that had just turned active (junctions of drifted and newly laid
+// lattices), the mass came off but the momenta of the two halves cancelled in the region's
+// x-momentum budget and stayed, so the particles there were sped up by 0.29 and their specific
+// internal energy cut by 59 %; the compression that followed piled up at the outflow ends (end
+// cells 1.44 for 1.0). Measured before -> after (18 Dec 2026): L1 density of the hybrid Toro
+// tests (tests/stability/particle_shock_tubes_test.cpp) 9.03e-3 -> 9.04e-3, 5.39e-2 ->
+// 2.64e-2, 9.65e-2 -> 9.65e-2, 0.112 -> 0.112, 1.035 -> 0.924 (the coarse FVM alone: 7.77e-3,
+// 1.42e-2, 0.165, 0.190, 0.972); the planar blast (planar_blast_test.cpp) at t = 0.5 0.0601 ->
+// 0.0537 (coarse FVM 0.0735); the post-shock state at the outflow end of hybrid Sod
+// (particle_2d_test.cpp) 4.2 / 2.9 / 2.9 % -> 3.9 / 5.5 / 5.2 % off in density / pressure /
+// velocity (worse: mass taken from the dense side of the contact takes its energy, and the
+// contact's pressure moves; keeping each cell's pressure instead gave 1.5 / 2.1 / 5.1 % there
+// but 0.054 on the planar blast and 1.12 on Toro 5). Carrying each cell's own gas both ways:
+// Toro 5 0.828, but the planar blast 0.072.
+//
+// Separate budgets do not keep a cell physical: a cell can take much of the momentum budget
+// and little of the mass (in the hybrid LeBlanc tube, a cell at the shock held 0.0012 of SPH
+// mass for the FVM's 0.0126, took 0.0023, and was given a velocity of 1.66, above both
+// states', and a negative pressure). Where a cell would end below the bound below, the step's
+// budget is matched instead by mixing each cell's whole SPH and FVM states
+// (budget_mixing.hpp), which keeps every cell physical; the steps are counted ("hybrid steps
+// whose budget mixed whole states"; in the tests only the LeBlanc tube's two such steps, one
+// along x and one along y). The mixture is not the rule because it moves more cells, and
+// whole states, towards the coarse grid. Measured as the rule: Toro's tests 1-5 L1 1.09e-2,
+// 2.77e-2, 0.108, 0.139, 1.06 (1.13e-2, 1.85e-2, 0.128, 0.152, 0.974 with each cell's own
+// gas carried first); and hybrid Sod and the planar blast failed their tests' bounds.
 void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
                                         const std::vector<Conserved>& sph_state,
                                         std::vector<Conserved>& updated) {
@@ -101,33 +135,72 @@ void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
   // budget (which the full domain's mirror quadrants cancel) pushed its gas away from the full
   // run's: 7.1e-3 after five steps of seed-blast with the conservative deposit; the full run
   // itself, mirror-symmetric, has a zero x-momentum budget to round-off.
-  const bool mirrored_x = sides_.reflect_x_low || sides_.reflect_x_high;
-  const bool mirrored_y = sides_.reflect_y_low || sides_.reflect_y_high;
-  for (double Conserved::*q :
-       {&Conserved::density, &Conserved::momentum_x, &Conserved::momentum_y, &Conserved::energy}) {
-    if ((q == &Conserved::momentum_x && mirrored_x) ||
-        (q == &Conserved::momentum_y && mirrored_y)) {
-      continue;
-    }
+  const hybrid::MatchedTotals matched = {true, !(sides_.reflect_x_low || sides_.reflect_x_high),
+                                         !(sides_.reflect_y_low || sides_.reflect_y_high), true};
+  // Gives back the budget of q, measured from the cells' values in `from`, into `updated`;
+  // returns the largest share of a cell's difference given.
+  auto give_back = [&](double Conserved::*q, const std::vector<Conserved>& from) {
     double missing = 0.0, excess = 0.0, deficit = 0.0;  // missing = FVM - SPH total
     for (std::size_t n = 0; n < fvm_state.size(); ++n) {
-      const double difference = fvm_state[n].*q - sph_state[n].*q;
+      const double difference = fvm_state[n].*q - from[n].*q;
       missing += difference;
       (difference > 0.0 ? deficit : excess) += std::abs(difference);
     }
     const double pool = missing > 0.0 ? deficit : excess;
-    if (missing == 0.0 || !(pool > 0.0)) continue;
+    if (missing == 0.0 || !(pool > 0.0)) return 0.0;
     const double share = missing / pool;  // |share| <= 1: no cell overshoots its FVM value
     for (std::size_t n = 0; n < fvm_state.size(); ++n) {
-      const double difference = fvm_state[n].*q - sph_state[n].*q;
+      const double difference = fvm_state[n].*q - from[n].*q;
       if ((missing > 0.0) == (difference > 0.0)) updated[n].*q += share * std::abs(difference);
     }
-    if (q == &Conserved::density) {
-      counters_.largest_mass_correction =
-          std::max(counters_.largest_mass_correction, std::abs(missing) / (pool + 1e-300));
-    } else if (q == &Conserved::energy) {
-      counters_.largest_energy_correction =
-          std::max(counters_.largest_energy_correction, std::abs(missing) / (pool + 1e-300));
+    return std::abs(share);
+  };
+  updated = sph_state;
+  counters_.largest_mass_correction =
+      std::max(counters_.largest_mass_correction, give_back(&Conserved::density, sph_state));
+  // The cells' SPH states with their corrected masses: mass taken from a cell is its own gas
+  // (its momentum and energy go in proportion), mass given to it is the FVM's gas (the FVM
+  // state's momentum and energy per unit mass come with it; mixed with the cell's gas, its
+  // kinetic energy of relative motion becomes heat, as when two parcels mix).
+  std::vector<Conserved> carried = sph_state;
+  for (std::size_t n = 0; n < fvm_state.size(); ++n) {
+    const Conserved& s = sph_state[n];
+    const Conserved& f = fvm_state[n];
+    const double added = updated[n].density - s.density;
+    if (added < 0.0) {
+      const double kept = updated[n].density / s.density;
+      carried[n] = {updated[n].density, kept * s.momentum_x, kept * s.momentum_y, kept * s.energy};
+    } else if (added > 0.0) {
+      const double per_mass = added / f.density;
+      carried[n] = {updated[n].density, s.momentum_x + per_mass * f.momentum_x,
+                    s.momentum_y + per_mass * f.momentum_y, s.energy + per_mass * f.energy};
+    }
+  }
+  updated = carried;
+  if (matched[1]) give_back(&Conserved::momentum_x, carried);
+  if (matched[2]) give_back(&Conserved::momentum_y, carried);
+  counters_.largest_energy_correction =
+      std::max(counters_.largest_energy_correction, give_back(&Conserved::energy, carried));
+
+  // The bound: each cell's specific internal energy at least half the smaller of its SPH and
+  // FVM states' (a mixture keeps all of it; the separate budgets may take some). Half, so that
+  // the mixture steps in where a cell would otherwise lose its pressure, not wherever the
+  // separate budgets cost a cell a little internal energy: with the whole bound, the particle
+  // stability tests (test_stability_particles) mixed in 2092 steps and two of them failed
+  // their bounds; with half, in 2 steps (the LeBlanc tube's, one along x and one along y,
+  // whose separate budgets left a negative pressure), as with positivity alone.
+  const auto specific_internal = [](const Conserved& c) {
+    return (c.energy -
+            0.5 * (c.momentum_x * c.momentum_x + c.momentum_y * c.momentum_y) / c.density) /
+           c.density;
+  };
+  for (std::size_t n = 0; n < fvm_state.size(); ++n) {
+    const double bound =
+        0.5 * std::min(specific_internal(sph_state[n]), specific_internal(fvm_state[n]));
+    if (!(updated[n].density > 0.0) || !(specific_internal(updated[n]) >= bound)) {
+      ++counters_.mixed_budget_steps;
+      updated = hybrid::mix_to_fvm_budget(sph_state, fvm_state, matched);
+      return;
     }
   }
 }

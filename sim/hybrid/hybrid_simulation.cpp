@@ -526,7 +526,9 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
       {"hybrid SPH sub-steps", static_cast<double>(counters_.sub_steps)},
       {"hybrid largest mass correction (conservative deposit)", counters_.largest_mass_correction},
       {"hybrid largest energy correction (conservative deposit)",
-       counters_.largest_energy_correction}};
+       counters_.largest_energy_correction},
+      {"hybrid steps whose budget mixed whole states (conservative deposit)",
+       static_cast<double>(counters_.mixed_budget_steps)}};
 }
 
 // A restart: the grid, its regions and the particles as saved. Everything the next step reads

@@ -42,6 +42,7 @@ struct HybridCounters {
   /// disagree both ways but the totals agree).
   double largest_mass_correction = 0.0;
   double largest_energy_correction = 0.0;
+  long mixed_budget_steps = 0;
 };
 
 class HybridSimulation final : public Simulation {

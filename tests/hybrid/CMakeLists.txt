@@ -1,2 +1,2 @@
-blast_add_test(test_hybrid_unit unit grid_transfer_test.cpp flagging_test.cpp)
+blast_add_test(test_hybrid_unit unit grid_transfer_test.cpp flagging_test.cpp budget_mixing_test.cpp)
 blast_add_test(test_hybrid_regression regression hybrid_sod_test.cpp hybrid_sedov_test.cpp)

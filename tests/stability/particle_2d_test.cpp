@@ -259,7 +259,9 @@ void note(PostShock& worst, double rho, double p, double u) {
 }  // namespace
 
 // Fails, by less: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9:
-// density 4.2 %, pressure 2.9 % and velocity 2.9 % off the post-shock state (2 % asked; with
+// density 3.9 %, pressure 5.5 % and velocity 5.2 % off the post-shock state (2 % asked; 4.2,
+// 2.9 and 2.9 % before the conservative deposit's mass correction carried the energy of the
+// gas it moves, HybridSimulation::match_fvm_budget, which moves the contact's pressure; with
 // the boundary ring laid anew every step, before the particles kept their places, 2.7, 4.0 and
 // 3.9 %; 2.5, 3.4 and 4.5 % before the inflow end x = 0, where the rarefaction left, was held
 // off the active particles, HybridSimulation::hold_inflow_sides); the

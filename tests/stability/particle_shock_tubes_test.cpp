@@ -112,11 +112,14 @@ TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
 //           Test 5 streams in through its left end at 19.6 and frozen particles supply no
 //           inflow: the left half empties (L1 5.7, 0.5 % of the mass leaves), so SPH is checked
 //           for stability only there.
-//   hybrid  L1 of the coarse cells 9.03e-3, 5.39e-2, 9.65e-2, 0.112, 1.04; the balance through
-//           the ends, largest of mass, momentum and energy, 5.0e-8, 1.61e-2, 8.7e-9, 1.45e-5,
-//           2.6e-9: not round-off as in a closed box, because the SPH region and its
+//   hybrid  L1 of the coarse cells 9.04e-3, 2.64e-2, 9.65e-2, 0.112, 0.924; the balance
+//           through the ends, largest of mass, momentum and energy, 5.0e-8, 3.5e-4, 8.7e-9,
+//           1.45e-5, 2.8e-15: not round-off as in a closed box, because the SPH region and its
 //           disturbances of the quiet gas reach the end cells and change the FVM's fluxes
-//           there. (Before the particles kept their places from one FVM step to the next
+//           there. (Before the conservative deposit's mass correction carried momentum and
+//           energy with it, HybridSimulation::match_fvm_budget: L1 9.03e-3, 5.39e-2, 9.65e-2,
+//           0.112, 1.04, balance 5.0e-8, 1.61e-2, 8.7e-9, 1.45e-5, 2.6e-9.
+//           Before the particles kept their places from one FVM step to the next
 //           (HybridSimulation::update_particles; the boundary ring was laid anew on the lattice
 //           every step): L1 8.89e-3, 7.83e-2, 8.54e-2, 0.103, 1.83, balance 1.5e-7, 1.10e-2,
 //           1.7e-8, 2.8e-5, 2.9e-7.) Test 5 streams in through x = 1 at Mach 1.9, where its right shock arrives:
@@ -136,10 +139,10 @@ struct Expected {
   double hybrid_balance;
 };
 constexpr Expected k_expected[] = {{6.7e-3, 1.17e-2, 6.5e-8},
-                                   {2.3e-2, 7.0e-2, 2.1e-2},
+                                   {2.3e-2, 3.4e-2, 4.6e-4},
                                    {0.11, 0.125, 1.1e-8},
                                    {0.128, 0.146, 1.9e-5},
-                                   {0.0, 1.35, 3.4e-9}};
+                                   {0.0, 1.2, 1e-13}};
 
 TEST_CASE("SPH on Toro's five Riemann problems, in x and y", "[stability][sph]") {
   for (int k = 0; k < 5; ++k) {
@@ -177,13 +180,15 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 
 // Issue 4's requirement on the hybrid (tests/hybrid/hybrid_sod_test.cpp): more accurate than the
 // FVM alone on the hybrid's coarse grid. Measured, L1 density hybrid vs coarse FVM (50 cells;
-// 60 for test 3): 9.03e-3 vs 7.77e-3, 5.39e-2 vs 1.42e-2, 9.65e-2 vs 0.165, 0.112 vs 0.190,
-// 1.04 vs 0.972 (with the ring laid anew every step: 8.89e-3, 7.83e-2, 8.54e-2, 0.103, 1.83;
-// 1.43 on test 5 before inflow sides were held, with the inflow end drained; before the gap
-// fill worked across the periodic sides: 1.26e-2, 7.80e-2, 0.107, 0.102, 1.36): tests 1, 2
-// and 5 fail (the hybrid is worse than its own coarse grid alone; in test 1 the conservative
-// deposit's cell noise on the plateaus, in 2 SPH's near-vacuum, in 5 its overshoot behind the
-// right shock), hence [!mayfail] until the coupling meets it.
+// 60 for test 3): 9.04e-3 vs 7.77e-3, 2.64e-2 vs 1.42e-2, 9.65e-2 vs 0.165, 0.112 vs 0.190,
+// 0.924 vs 0.972 (before the deposit's mass correction carried momentum and energy with it:
+// 9.03e-3, 5.39e-2, 9.65e-2, 0.112, 1.04; with the ring laid anew every step: 8.89e-3,
+// 7.83e-2, 8.54e-2, 0.103, 1.83; 1.43 on test 5 before inflow sides were held, with the inflow
+// end drained; before the gap fill worked across the periodic sides: 1.26e-2, 7.80e-2, 0.107,
+// 0.102, 1.36): tests 1 and 2 fail (the hybrid is worse than its own coarse grid alone; in
+// test 1 the conservative deposit's cell noise on the plateaus, in 2 SPH's near-vacuum: SPH
+// alone at the particles' spacing has 1.74e-2 there, also above the coarse FVM's), hence
+// [!mayfail] until the coupling meets it.
 // Where the errors sit (18 Dec 2026, tubes run as here, cells compared with the per-cell mean of
 // the particles' own densities): in test 1 the plateau between the rarefaction and the contact
 // holds cells of 0.410-0.450 for 0.4263 while the particles' mean per cell is within 0.5 % of it:
@@ -196,13 +201,12 @@ TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability]
 // the right shock). flag_expanding = false (no particles in the rarefactions) makes tests 2, 3
 // and 4 better (1.42e-2 = the FVM's, 7.98e-2, 9.66e-2) but hybrid Sod worse than its coarse FVM
 // (6.6e-3 vs 5.7e-3) and LeBlanc non-physical at step 12, so the default keeps them. In test 2,
-// 3.05e-2 of the 5.39e-2 is in the four cells at each end, where the gas leaves at Mach 2.7:
-// there the active particles pile up (spacing 0.0025 for 0.005, 20 % lighter; end cells 1.44
-// for 1.0, the next ones 0.82-0.90). The conservative deposit's correction of the particles
-// feeds it through the velocity shift (HybridSimulation::correct_active_particles): without the
-// shift test 2 is 2.72e-2 (with one mass factor for the whole region instead of one per cell,
-// 6.78e-2), but test 5 then goes non-physical and hybrid Sod is 3.36e-3 for 3.28e-3; with the
-// primitive-average deposit the end cells hold 0.997 and test 2 is 2.77e-2.
+// 3.05e-2 of the 5.39e-2 was in the four cells at each end, where the gas leaves at Mach 2.7:
+// there the active particles piled up (spacing 0.0025 for 0.005, 20 % lighter; end cells 1.44
+// for 1.0), fed by the budget's correction of cells that had taken 14-17 % too much mass from
+// the boundary layer (HybridSimulation::match_fvm_budget). With the mass correction carrying
+// momentum and energy, the end cells hold 5.2e-3 of test 2's 2.64e-2, the centre
+// (|x - 0.5| < 0.1, near-vacuum) 4.8e-3, the rarefaction fans the rest.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {

@@ -92,10 +92,11 @@ std::vector<double> run_fvm(double cell_size) {
 
 }  // namespace
 
-// Measured (two threads) at t = 0.5: the hybrid's coarse cells L1 6.01e-2 against the coarse
-// FVM's 7.35e-2; densest particle 4.41 (reference peak 4.15 on the coarse cells); the shock at
-// 2.96378 against 2.96377. At t = 0.25 (x in [0, 2.5]): 5.62e-2 against 5.70e-2, 4.87, 0.2
-// cells behind.
+// Measured (two threads) at t = 0.5: the hybrid's coarse cells L1 5.37e-2 against the coarse
+// FVM's 7.35e-2; densest particle 4.35 (reference peak 4.15 on the coarse cells); the shock at
+// 2.96477 against 2.96377. (Before the conservative deposit's mass correction carried momentum
+// and energy with it, HybridSimulation::match_fvm_budget: 6.01e-2, 4.41, 2.96378; then at
+// t = 0.25, x in [0, 2.5]: 5.62e-2 against 5.70e-2, 4.87, 0.2 cells behind.)
 // This test was written failing: before the particles kept their places from one FVM step to
 // the next (HybridSimulation::update_particles), with the boundary ring laid anew on the
 // lattice every step and re-entering cells laid anew from the coarse FVM, at t = 0.25 the L1
