@@ -59,10 +59,14 @@ std::vector<double> budget_mixing_weights(const std::vector<Conserved>& sph,
     return value;
   };
   Vector4 mu = Vector4::Zero();
-  // Round-off in the residual's sum is about 1e-16 of the sum of the differences' sizes.
+  // Round-off in the residual's sum is about 1e-16 of the sum of the differences' sizes, and
+  // near the solution the Newton steps are only as good as the Hessian's conditioning: one of
+  // the unit tests' random cases stalled at 1.2e-12 of a spread of ~100 (its line search at
+  // steps of 4e-6). So the solve stops at 1e-10 of the spread; mix_to_fvm_budget gives the rest
+  // to the cells, a change of that relative size.
   double spread = 0.0;
   for (const Vector4& difference : d) spread += difference.cwiseAbs().maxCoeff();
-  const double tolerance = 1e-13 * spread;
+  const double tolerance = 1e-10 * spread;
   bool converged = false;
   for (int iteration = 0; iteration < 100 && !converged; ++iteration) {
     Vector4 gradient = -missing;

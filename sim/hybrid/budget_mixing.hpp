@@ -42,7 +42,7 @@ using MatchedTotals = std::array<bool, 4>;
                                                         MatchedTotals matched);
 
 /// The mixtures U_n = S_n + lambda_n (F_n - S_n) with those weights, their totals then made
-/// the FVM's to round-off: the Newton solve leaves them about 1e-13 of the differences off, and
+/// the FVM's to round-off: the Newton solve leaves them up to 1e-10 of the differences off, and
 /// that rest goes to the cells strictly inside their bounds, in proportion to their differences
 /// (a change of that relative size, which no cell's physicality notices).
 [[nodiscard]] std::vector<Conserved> mix_to_fvm_budget(const std::vector<Conserved>& sph,

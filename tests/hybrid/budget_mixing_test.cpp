@@ -52,6 +52,11 @@ TEST_CASE("the budget mixture gives the FVM's totals to round-off and keeps ever
       }
       CHECK(std::abs(total - target) <= 1e-14 * size);
     }
+    // Smaller than the trivial solution, the FVM's own states (all weights 1), which would
+    // pass every check below.
+    double squares = 0.0;
+    for (const double w : weights) squares += w * w;
+    CHECK(squares < 0.5 * 200.0);
     for (std::size_t n = 0; n < sph.size(); ++n) {
       INFO("trial " << trial << ", cell " << n);
       CHECK(weights[n] >= 0.0);
