@@ -29,8 +29,9 @@ double psi(double t) {
 }  // namespace
 
 std::vector<double> budget_mixing_weights(const std::vector<Conserved>& sph,
-                                          const std::vector<Conserved>& fvm,
-                                          MatchedTotals matched) {
+                                          const std::vector<Conserved>& fvm, MatchedTotals matched,
+                                          bool* converged_out) {
+  if (converged_out != nullptr) *converged_out = true;
   const std::size_t cells = sph.size();
   std::vector<double> weights(cells, 0.0);
   // Differences scaled per total by its largest value (the solution does not depend on the
@@ -91,16 +92,17 @@ std::vector<double> budget_mixing_weights(const std::vector<Conserved>& sph,
     }
     mu += length * step;
   }
+  if (converged_out != nullptr) *converged_out = converged;
   for (std::size_t n = 0; n < cells; ++n) {
-    // Not converged (not met in any test): the FVM's own states, a solution that always exists.
     weights[n] = converged ? clamp_unit(d[n].dot(mu)) : (d[n].isZero(0.0) ? 0.0 : 1.0);
   }
   return weights;
 }
 
 std::vector<Conserved> mix_to_fvm_budget(const std::vector<Conserved>& sph,
-                                         const std::vector<Conserved>& fvm, MatchedTotals matched) {
-  const std::vector<double> weights = budget_mixing_weights(sph, fvm, matched);
+                                         const std::vector<Conserved>& fvm, MatchedTotals matched,
+                                         bool* converged) {
+  const std::vector<double> weights = budget_mixing_weights(sph, fvm, matched, converged);
   std::vector<Conserved> mixed(sph.size());
   for (std::size_t n = 0; n < sph.size(); ++n) {
     const double w = weights[n];

@@ -36,10 +36,13 @@ namespace blast::hybrid {
 /// momentum is not: the mirror-extended domain's budget of it is zero, see match_fvm_budget.)
 using MatchedTotals = std::array<bool, 4>;
 
-/// The weights lambda_n in [0, 1] for the cells' SPH and FVM states (same length).
+/// The weights lambda_n in [0, 1] for the cells' SPH and FVM states (same length). If the
+/// Newton solve does not converge (`converged` tells), the weights are 1 wherever the states
+/// differ: the FVM's own states, a solution that always exists.
 [[nodiscard]] std::vector<double> budget_mixing_weights(const std::vector<Conserved>& sph,
                                                         const std::vector<Conserved>& fvm,
-                                                        MatchedTotals matched);
+                                                        MatchedTotals matched,
+                                                        bool* converged = nullptr);
 
 /// The mixtures U_n = S_n + lambda_n (F_n - S_n) with those weights, their totals then made
 /// the FVM's to round-off: the Newton solve leaves them up to 1e-10 of the differences off, and
@@ -47,6 +50,7 @@ using MatchedTotals = std::array<bool, 4>;
 /// (a change of that relative size, which no cell's physicality notices).
 [[nodiscard]] std::vector<Conserved> mix_to_fvm_budget(const std::vector<Conserved>& sph,
                                                        const std::vector<Conserved>& fvm,
-                                                       MatchedTotals matched);
+                                                       MatchedTotals matched,
+                                                       bool* converged = nullptr);
 
 }  // namespace blast::hybrid

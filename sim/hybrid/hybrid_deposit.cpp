@@ -199,7 +199,9 @@ void HybridSimulation::match_fvm_budget(const std::vector<Conserved>& fvm_state,
         0.5 * std::min(specific_internal(sph_state[n]), specific_internal(fvm_state[n]));
     if (!(updated[n].density > 0.0) || !(specific_internal(updated[n]) >= bound)) {
       ++counters_.mixed_budget_steps;
-      updated = hybrid::mix_to_fvm_budget(sph_state, fvm_state, matched);
+      bool converged = true;
+      updated = hybrid::mix_to_fvm_budget(sph_state, fvm_state, matched, &converged);
+      if (!converged) ++counters_.unconverged_mixtures;
       return;
     }
   }

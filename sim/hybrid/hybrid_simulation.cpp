@@ -528,7 +528,9 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
       {"hybrid largest energy correction (conservative deposit)",
        counters_.largest_energy_correction},
       {"hybrid steps whose budget mixed whole states (conservative deposit)",
-       static_cast<double>(counters_.mixed_budget_steps)}};
+       static_cast<double>(counters_.mixed_budget_steps)},
+      {"hybrid budget mixtures not solved (the FVM's states taken)",
+       static_cast<double>(counters_.unconverged_mixtures)}};
 }
 
 // A restart: the grid, its regions and the particles as saved. Everything the next step reads

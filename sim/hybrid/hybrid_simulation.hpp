@@ -43,6 +43,7 @@ struct HybridCounters {
   double largest_mass_correction = 0.0;
   double largest_energy_correction = 0.0;
   long mixed_budget_steps = 0;
+  long unconverged_mixtures = 0;  ///< of those, solves that took the FVM's own states
 };
 
 class HybridSimulation final : public Simulation {

@@ -42,7 +42,9 @@ TEST_CASE("the budget mixture gives the FVM's totals to round-off and keeps ever
                                : state(s.density * log_uniform(0.1, 10.0), 10.0 * unit(rng) - 5.0,
                                        10.0 * unit(rng) - 5.0, log_uniform(1e-4, 10.0)));
     }
-    const std::vector<double> weights = budget_mixing_weights(sph, fvm, kAll);
+    bool converged = false;
+    const std::vector<double> weights = budget_mixing_weights(sph, fvm, kAll, &converged);
+    CHECK(converged);
     const std::vector<Conserved> mixed = mix_to_fvm_budget(sph, fvm, kAll);
     for (double Conserved::*q : {&Conserved::density, &Conserved::momentum_x,
                                  &Conserved::momentum_y, &Conserved::energy}) {
