@@ -1,16 +1,17 @@
-// The conservative deposit's budget match (step 7 of HybridSimulation, conservative mode): the
-// particles' deposit gives each SPH-active cell a state S_n, the FVM step gave it F_n; the
-// region's totals of mass, momentum and energy must be the FVM's (its fluxes through the
-// region's edge are the conservation law's word), the shape inside SPH's. Each cell ends as the
-// mixture
+// The conservative deposit's fallback budget match (step 7 of HybridSimulation, conservative
+// mode; HybridSimulation::match_fvm_budget calls it for a step whose separate budgets would
+// leave a cell with too little internal energy): the particles' deposit gives each SPH-active
+// cell a state S_n, the FVM step gave it F_n; the region's totals of mass, momentum and energy
+// must be the FVM's (its fluxes through the region's edge are the conservation law's word), the
+// shape inside SPH's. Each cell ends as the mixture
 //     U_n = S_n + lambda_n (F_n - S_n),  0 <= lambda_n <= 1,
 // with the weights the smallest (least squares, sum lambda_n^2) that make every constrained
 // total of U equal to that of F. Why a mixture of whole states:
 //   - the physical states (rho > 0, E - |m|^2 / (2 rho) > 0) form a convex set, so a mixture of
 //     two physical states is physical: no density, pressure or internal energy can go negative,
 //     whatever the budgets (given back one quantity at a time, with weights of its own, a cell
-//     of the hybrid LeBlanc tube ahead of the shock took the mass of one and the momentum of
-//     the other and left with a negative pressure);
+//     of the hybrid LeBlanc tube at the shock took little of the FVM's mass and much of its
+//     momentum and was left with a negative pressure);
 //   - mass, momentum and energy move together: the mass a cell gains or loses has a velocity
 //     and a specific energy between the two states'. (Given back separately, the x-momentum
 //     budget of Toro's test 2, whose gas leaves both ends at -2 and +2, cancelled between the

@@ -42,6 +42,8 @@ struct HybridCounters {
   /// disagree both ways but the totals agree).
   double largest_mass_correction = 0.0;
   double largest_energy_correction = 0.0;
+  /// Conservative deposit: steps whose budget mixed whole SPH and FVM states (budget_mixing.hpp)
+  /// because the separate budgets would have left a cell with too little internal energy.
   long mixed_budget_steps = 0;
   long unconverged_mixtures = 0;  ///< of those, solves that took the FVM's own states
 };
