@@ -291,11 +291,19 @@ void HybridSimulation::update_particles(const std::vector<std::int8_t>& new_regi
   }
   // The cells laid anew on the lattice (their particles, if any, go).
   std::vector<char> lay(cells, 0);
+  if (left_at_.size() != cells) left_at_.assign(cells, -1);
+  const long step = counters_.fvm_steps;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
-      if (new_region[c] == kCellFvm) continue;
+      if (new_region[c] == kCellFvm) {
+        if (region_[c] != kCellFvm) left_at_[c] = step;
+        continue;
+      }
       const bool entering = region_[c] == kCellFvm;
+      if (entering && left_at_[c] >= 0 && step - left_at_[c] <= kQuickReentrySteps) {
+        ++counters_.quick_reentries;
+      }
       const bool emptied =
           new_region[c] == boundary_cell &&
           held_mass[c] < kRefillFraction * fvm_.conserved().density[g.index(i, j)] * g.cell_area();
@@ -530,7 +538,10 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
       {"hybrid steps whose budget mixed whole states (conservative deposit)",
        static_cast<double>(counters_.mixed_budget_steps)},
       {"hybrid budget mixtures not solved (the FVM's states taken)",
-       static_cast<double>(counters_.unconverged_mixtures)}};
+       static_cast<double>(counters_.unconverged_mixtures)},
+      {"hybrid cells laid anew within " + std::to_string(kQuickReentrySteps) +
+           " FVM steps of leaving the SPH region",
+       static_cast<double>(counters_.quick_reentries)}};
 }
 
 // A restart: the grid, its regions and the particles as saved. Everything the next step reads

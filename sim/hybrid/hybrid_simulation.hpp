@@ -46,7 +46,16 @@ struct HybridCounters {
   /// because the separate budgets would have left a cell with too little internal energy.
   long mixed_budget_steps = 0;
   long unconverged_mixtures = 0;  ///< of those, solves that took the FVM's own states
+  /// Cells that entered the SPH region within kQuickReentrySteps FVM steps of leaving it: the
+  /// region flickers where the flag criteria sit at the noise of the deposited cells, and each
+  /// such cell is laid anew on the lattice next to particles that stayed, whose spacing the
+  /// flow has changed (a disturbance; see update_particles()).
+  long quick_reentries = 0;
 };
+
+/// FVM steps within which a cell that left the SPH region and enters it again counts as a quick
+/// re-entry (HybridCounters::quick_reentries).
+inline constexpr long kQuickReentrySteps = 4;
 
 class HybridSimulation final : public Simulation {
  public:
@@ -96,6 +105,10 @@ class HybridSimulation final : public Simulation {
   double spacing_;
   hybrid::GridSides sides_;               ///< for the deposit and the regions' neighbourhoods
   std::vector<std::int8_t> region_;       ///< CellRegion per interior cell, [ny][nx]
+  /// Per interior cell, the FVM step (counters_.fvm_steps) at which it last left the SPH region,
+  /// -1 if it has not; for the quick re-entry counter only (not saved: after a restart the
+  /// counter starts afresh, as every counter).
+  std::vector<long> left_at_;
   std::unique_ptr<sph::GsphSolver> sph_;  ///< absent until the first particle exists
   std::int64_t next_id_ = 0;
   std::size_t initial_particles_ = 0;  ///< laid by the constructor, for the plan

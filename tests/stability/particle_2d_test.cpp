@@ -221,6 +221,34 @@ class ParticleWatch final : public Observer {
   std::size_t most_ = 0, peak_beyond_ = 0, last_beyond_ = 0;
 };
 
+/// Counts, from the cell regions after every step, the cells that enter the SPH region within
+/// kQuickReentrySteps FVM steps of leaving it: the hybrid's own counter
+/// (HybridCounters::quick_reentries) computed independently.
+class RegionFlicker final : public Observer {
+ public:
+  [[nodiscard]] std::string name() const override { return "region flicker"; }
+  void on_start(const RunView& view) override {
+    previous_ = *view.simulation.grid()->region;
+    left_at_.assign(previous_.size(), -1);
+  }
+  void on_step(const RunView& view) override {
+    const std::vector<std::int8_t>& now = *view.simulation.grid()->region;
+    const long step = view.step - 1;  // the step just taken, counted from 0
+    const auto fvm = static_cast<std::int8_t>(CellRegion::fvm_only);
+    for (std::size_t c = 0; c < now.size(); ++c) {
+      if (previous_[c] != fvm && now[c] == fvm) left_at_[c] = step;
+      if (previous_[c] == fvm && now[c] != fvm && left_at_[c] >= 0 &&
+          step - left_at_[c] <= kQuickReentrySteps) {
+        ++reentries_;
+      }
+    }
+    previous_ = now;
+  }
+  std::vector<std::int8_t> previous_;
+  std::vector<long> left_at_;
+  long reentries_ = 0;
+};
+
 /// Sod's tube on [0, 1] with the interface at 0.3, to t = 0.5: the shock (speed 1.7522) leaves
 /// x = 1 at t = 0.40; the contact (speed 0.92745) is at 0.764 at the end, so x > 0.9 holds the
 /// uniform post-shock state rho = 0.26557, p = 0.30313, u = 0.92745 (Toro 4.3.3). A reflection
@@ -256,7 +284,68 @@ void note(PostShock& worst, double rho, double p, double u) {
   worst.velocity = std::max(worst.velocity, std::abs(u / 0.92745 - 1.0));
 }
 
+/// The hybrid's run of sod_leaving(), shared by the two tests below (run once).
+struct HybridOutlet {
+  PostShock worst;                                         ///< in x > 0.9 at the end
+  std::size_t peak_beyond = 0, last_beyond = 0, most = 0;  ///< particles beyond x = 0.9; in all
+  long reentries = 0;       ///< the hybrid's counter (HybridCounters::quick_reentries)
+  long reentries_seen = 0;  ///< the same, counted from the cell regions (RegionFlicker)
+};
+
+const HybridOutlet& hybrid_outlet() {
+  static const HybridOutlet result = [] {
+    const Scene s = sod_leaving(Method::hybrid);
+    HybridSimulation simulation(s);
+    std::vector<std::unique_ptr<Observer>> observers;
+    observers.push_back(std::make_unique<ParticleWatch>(0.9));
+    const auto& watch = static_cast<const ParticleWatch&>(*observers.back());
+    observers.push_back(std::make_unique<RegionFlicker>());
+    const auto& flicker = static_cast<const RegionFlicker&>(*observers.back());
+    const RunSummary summary = run_simulation(s, simulation, observers);
+    INFO(summary.outcome.failure);
+    REQUIRE(summary.outcome.completed);
+    require_physical(simulation);
+    HybridOutlet r;
+    const GridView grid = *simulation.grid();
+    const GridGeometry& g = *grid.geometry;
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        if (g.x_center(i) < 0.9) continue;
+        const std::size_t k = g.index(i, j);
+        const auto& u = *grid.conserved;
+        const Primitive q = simulation.gas().to_primitive(
+            {u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
+        note(r.worst, q.density, q.pressure, q.velocity_x);
+      }
+    }
+    r.peak_beyond = watch.peak_beyond_, r.last_beyond = watch.last_beyond_, r.most = watch.most_;
+    r.reentries = simulation.hybrid_counters().quick_reentries;
+    r.reentries_seen = flicker.reentries_;
+    std::cout << "hybrid Sod, shock out through x = 1: post-shock state in x > 0.9 within "
+              << r.worst.density << " (density), " << r.worst.pressure << " (pressure), "
+              << r.worst.velocity << " (velocity); particles beyond x = 0.9: " << r.peak_beyond
+              << " at most, " << r.last_beyond << " at the end (of " << r.most
+              << " at most in all); cells laid anew within " << kQuickReentrySteps
+              << " steps of leaving the SPH region: " << r.reentries << "\n";
+    return r;
+  }();
+  return result;
+}
+
 }  // namespace
+
+// The particle region comes with the shock (784 particles beyond x = 0.9 at most) and goes with
+// it (none at the end). Before the boundary ring went on beyond open sides
+// (HybridSimulation::lay_outflow_ring) the particles at the end had half a kernel of
+// neighbours and 592 of them stayed. The hybrid's count of quick re-entries into the SPH region
+// is checked against one made from the cell regions after every step (measured: 176).
+TEST_CASE("hybrid: a shock's particle region leaves with it through an outflow end",
+          "[stability][hybrid]") {
+  const HybridOutlet& r = hybrid_outlet();
+  CHECK(r.peak_beyond > 0);
+  CHECK(r.last_beyond == 0);
+  CHECK(r.reentries == r.reentries_seen);
+}
 
 // Fails, by less: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9:
 // density 3.9 %, pressure 5.5 % and velocity 5.2 % off the post-shock state (2 % asked; 4.2,
@@ -264,49 +353,34 @@ void note(PostShock& worst, double rho, double p, double u) {
 // gas it moves, HybridSimulation::match_fvm_budget, which moves the contact's pressure; with
 // the boundary ring laid anew every step, before the particles kept their places, 2.7, 4.0 and
 // 3.9 %; 2.5, 3.4 and 4.5 % before the inflow end x = 0, where the rarefaction left, was held
-// off the active particles, HybridSimulation::hold_inflow_sides); the
-// particle region leaves with the shock (784 particles beyond x = 0.9 at most, none at the end).
-// Before the boundary ring went on beyond open sides (HybridSimulation::lay_outflow_ring) the
-// particles at the end had half a kernel of neighbours: 38 %, 50 % and 71 % off, and 592
-// particles stayed. [!mayfail] until the post-shock state is within 2 %. The disturbance comes
-// from the particle band around the contact, not from the end: at t = 0.3 and 0.4 the cells
-// there are 5-8 % off in pressure (the FVM alone: within 0.5 %), and the waves it sends run out
-// through x > 0.9 (measured 18 Dec 2026).
-TEST_CASE("hybrid: a shock leaves through an outflow end, its particle region with it",
+// off the active particles, HybridSimulation::hold_inflow_sides; 38 %, 50 % and 71 % before the
+// boundary ring went on beyond open sides). [!mayfail] until the post-shock state is within 2 %.
+// The disturbances are not made at the end: they start where cells leave the SPH region and
+// enter it again a step or two later (the flags of the deposited cells, at the threshold of
+// 0.05, flicker there), each time laid anew on the lattice next to particles that stayed, whose
+// spacing the flow has changed. Traced 24 Dec 2026 (cells of 0.02, their particles counted
+// each step): behind the contact, cells at x = 0.43-0.47 left at t = 0.268, came back at 0.275,
+// left at 0.283 and came back at 0.297 with 4 columns of particles against the 1-2 of the
+// rarefied gas around them, and at t = 0.3 the particles there moved at 1.18-1.56 and 0.52 for
+// 0.927; ahead of the contact, cells at x = 0.81-0.85 left at t = 0.384 and came back at 0.392
+// with 4 columns against the 8-9 of the shocked gas, and the particles there moved at
+// 0.55-1.27. These waves run out through x > 0.9. Measured and not kept (x > 0.9 at t = 0.5,
+// density / pressure / velocity): a hysteresis that flags active cells down to 0.8 of the
+// threshold, 0.7 / 1.0 / 4.3 % (0.7: the region stays at the end, 24 / 33 / 43 %), but Toro 5
+// 1.03 and configuration 3's diagonal asymmetry 6x; cells kept as boundary cells for 8 steps
+// after they stop being active, 0.55 / 0.73 / 1.27 % (4 steps: 1.6 / 2.2 / 3.0 %, 12: 0.9 /
+// 1.1 / 1.9 %), LeBlanc 0.0092 for 0.0142, but the planar blast 0.063 for 0.053 and the 1 kt
+// quadrant 22 % slower, its shock radius at 631 us -1.06 % for -0.38 %; the particles of cells
+// that leave kept for 2-8 steps and laid again where the cell comes back, u 4.6 % off and the
+// tube's L1 0.022-0.027 for 0.016; thresholds of 0.1, 0.9 / 1.5 / 3.7 %, but hybrid Sod at
+// t = 0.15 6.0e-3 for 3.3e-3 (its contact left to the FVM); the flags of active cells taken
+// from a 1-2-1 smoothing of their values, the tube's L1 0.020.
+TEST_CASE("hybrid: after a shock has left through an outflow end, the post-shock state is there",
           "[stability][hybrid][!mayfail]") {
-  const Scene s = sod_leaving(Method::hybrid);
-  HybridSimulation simulation(s);
-  std::vector<std::unique_ptr<Observer>> observers;
-  observers.push_back(std::make_unique<ParticleWatch>(0.9));
-  const auto& watch = static_cast<const ParticleWatch&>(*observers.back());
-  const RunSummary summary = run_simulation(s, simulation, observers);
-  INFO(summary.outcome.failure);
-  REQUIRE(summary.outcome.completed);
-  require_physical(simulation);
-  PostShock worst;
-  const GridView grid = *simulation.grid();
-  const GridGeometry& g = *grid.geometry;
-  for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      if (g.x_center(i) < 0.9) continue;
-      const std::size_t k = g.index(i, j);
-      const auto& u = *grid.conserved;
-      const Primitive q = simulation.gas().to_primitive(
-          {u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
-      note(worst, q.density, q.pressure, q.velocity_x);
-    }
-  }
-  std::cout << "hybrid Sod, shock out through x = 1: post-shock state in x > 0.9 within "
-            << worst.density << " (density), " << worst.pressure << " (pressure), "
-            << worst.velocity << " (velocity); particles beyond x = 0.9: " << watch.peak_beyond_
-            << " at most, " << watch.last_beyond_ << " at the end (of " << watch.most_
-            << " at most in all)\n";
-  CHECK(worst.density < 0.02);
-  CHECK(worst.pressure < 0.02);
-  CHECK(worst.velocity < 0.02);
-  // The particle region came with the shock and went with it.
-  CHECK(watch.peak_beyond_ > 0);
-  CHECK(watch.last_beyond_ == 0);
+  const HybridOutlet& r = hybrid_outlet();
+  CHECK(r.worst.density < 0.02);
+  CHECK(r.worst.pressure < 0.02);
+  CHECK(r.worst.velocity < 0.02);
 }
 
 // Measured at t = 0.5 (0.1 after the shock reached x = 1), in 0.9 < x < 1, with the
