@@ -374,7 +374,9 @@ TEST_CASE("hybrid: a shock's particle region leaves with it through an outflow e
 // that leave kept for 2-8 steps and laid again where the cell comes back, u 4.6 % off and the
 // tube's L1 0.022-0.027 for 0.016; thresholds of 0.1, 0.9 / 1.5 / 3.7 %, but hybrid Sod at
 // t = 0.15 6.0e-3 for 3.3e-3 (its contact left to the FVM); the flags of active cells taken
-// from a 1-2-1 smoothing of their values, the tube's L1 0.020 for 0.016.
+// from a 1-2-1 smoothing of their values, the tube's L1 0.020 for 0.016; the flags of active
+// cells from the mean of their particles' own gradients (and div v), 23 / 32 / 41 % (the region
+// stays at the end, where the particles' gradients feel the side).
 TEST_CASE("hybrid: after a shock has left through an outflow end, the post-shock state is there",
           "[stability][hybrid][!mayfail]") {
   const HybridOutlet& r = hybrid_outlet();
