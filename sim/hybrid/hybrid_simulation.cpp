@@ -570,6 +570,7 @@ void HybridSimulation::restore(const StateSnapshot& snapshot) {
   copy_saved_grid(s, g, fvm_.conserved());
   fvm_.update_primitives();
   region_ = s.region;
+  left_at_.clear();  // the saved run's history of the regions is not in the state
   sub_cycle_problem_.clear();
 
   next_id_ = snapshot.particles ? snapshot.particles->next_id.value_or(0) : 0;
