@@ -53,9 +53,29 @@ struct DepositingParticles {
   const double* pressure = nullptr;
   const double* mass = nullptr;
   const double* internal_energy = nullptr;  ///< specific e
+  const double* smoothing_length = nullptr;  ///< h, read by the kernel weights only
 };
 
-/// Sums over the particles, per interior cell, of the tent weights and weighted quantities.
+/// The kernel weights (HybridDepositWeights::kernel): particle i's share of a cell is the
+/// integral over the cell of its Gaussian W(r, h_i) of Eq. 22 (cut at 3 h along each axis and
+/// normalised, so that its shares sum to 1), with h_i capped at `max_smoothing_length`. Off by
+/// default: the tent weights.
+///
+/// Why: the tent weights alias where the particles are sparse. A lattice of spacing s gives a
+/// cell of width dx the tent sum dx/s (1 + 2 sinc^2(dx/s) cos(...) + ...): Toro's test 1 lays its
+/// rarefied plateau at 0.0117 for cells of 0.02, sinc^2(1.71) = 2.2 %, and the coarse cells
+/// there held 0.410-0.450 for 0.4263 while the particles' own densities were within 0.5 %. The
+/// Gaussian of the particles' own h (1.5 spacings) has no such term (exp(-pi^2 h^2 / s^2 ...)
+/// ~ 1e-10), whatever the ratio of spacing and cell; its width follows the particles, narrow at
+/// a shock, and the cap keeps it inside the boundary ring (boundary_width cells), beyond which
+/// no particle fills the active cells' share.
+struct DepositKernel {
+  bool enabled = false;
+  double max_smoothing_length = 0.0;
+};
+
+/// Sums over the particles, per interior cell, of the tent (or kernel) weights and weighted
+/// quantities.
 /// Weights that fall on ghost cells (particles within half a cell of the domain edge) go to the
 /// interior cell they stand for across a periodic side, and are folded back onto the edge cell
 /// otherwise, so nothing is lost (and a uniform lattice gives every cell the same weight);
@@ -69,6 +89,7 @@ struct Deposit {
 };
 
 [[nodiscard]] Deposit deposit_particles(const GridGeometry& geometry,
-                                        const DepositingParticles& particles, GridSides sides = {});
+                                        const DepositingParticles& particles, GridSides sides = {},
+                                        DepositKernel kernel = {});
 
 }  // namespace blast::hybrid

@@ -23,7 +23,7 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
   const bool conservative = params_.deposit == HybridDeposit::conservative;
   // Conservative deposits take every particle, so that the active cells next to the boundary
   // ring see full tent weights; Eq. 24 averages the active particles only, as the paper does.
-  std::vector<double> x, y, vx, vy, rho, pr, m, e;
+  std::vector<double> x, y, vx, vy, rho, pr, m, e, h;
   const GridGeometry& grid = fvm_.geometry();
   const double x_max = grid.x_min + grid.nx * grid.dx, y_max = grid.y_min + grid.ny * grid.dy;
   for (std::size_t n = 0; n < sph_->real_count(); ++n) {
@@ -34,13 +34,26 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
     if (outside) continue;
     x.push_back(p.x[n]), y.push_back(p.y[n]), vx.push_back(p.vx[n]), vy.push_back(p.vy[n]);
     rho.push_back(p.density[n]), pr.push_back(p.pressure[n]), m.push_back(p.mass[n]);
-    e.push_back(p.energy[n]);
+    e.push_back(p.energy[n]), h.push_back(p.h[n]);
   }
+  // Kernel weights reach 3h: at most the boundary ring's width, so that an active cell next to
+  // it gets its full share (no particle lies beyond the ring). With the blast scenes' one-cell
+  // ring the cap is a third of a cell, narrower than the spacing of rarefied particles, and the
+  // planar blast test (planar_blast_test.cpp, boundary_width 1) had L1 0.110 against the tent's
+  // 0.053; uncapped, 0.17 (the active cells next to the ring short of mass). With a two-cell ring
+  // there, 0.063 for both. Measured with the kernel weights on the other hybrid tests (24 Dec
+  // 2026; tent in brackets): Toro 1-5 in particle_shock_tubes_test.cpp's kernel test; hybrid Sod
+  // 3.34e-3 (3.28e-3), Sedov radius 0.3101 (0.3098), LeBlanc 0.0143 (0.0142), the outlet case
+  // 4.1 / 5.6 / 6.7 % (3.9 / 5.5 / 5.2 %) with 24 quick re-entries (176), configuration 3's
+  // diagonal asymmetry 9.9e-3 (3.6e-3).
+  hybrid::DepositKernel kernel;
+  kernel.enabled = params_.deposit_weights == HybridDepositWeights::kernel;
+  kernel.max_smoothing_length = params_.boundary_width * std::min(g.dx, g.dy) / 3.0;
   const hybrid::Deposit d =
       hybrid::deposit_particles(g,
                                 {x.size(), x.data(), y.data(), vx.data(), vy.data(), rho.data(),
-                                 pr.data(), m.data(), e.data()},
-                                sides_);
+                                 pr.data(), m.data(), e.data(), h.data()},
+                                sides_, kernel);
 
   ConservedFields& u = fvm_.conserved();
   // A cell takes the particles' values where their tent weights reach it (the weights of one

@@ -15,20 +15,23 @@ const SectionSpec& hybrid_section() {
       false,
       {integer_param("beta", "4", "-", "FVM cell size / particle spacing (paper: 4)",
                      in_range({1.0, true}, {64.0, true})),
-       string_param("threshold_mode", "\"normalised\"",
-                    "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: the smallest value among the ambient gas and the regions; velocities also against the local sound speed); "
-                    "absolute: |grad q| (the paper's code)",
-                    {"normalised", "absolute"}),
+       string_param(
+           "threshold_mode", "\"normalised\"",
+           "normalised: |grad q| dx / max(|q|, q_ref) (q_ref: the smallest value among the ambient "
+           "gas and the regions; velocities also against the local sound speed); "
+           "absolute: |grad q| (the paper's code)",
+           {"normalised", "absolute"}),
        real_param("density_threshold", "0.05", "-", "flag where the density gradient exceeds this"),
        real_param("velocity_threshold", "0.05", "-",
                   "flag where a velocity gradient exceeds this (normalised by the sound "
                   "speed)"),
        real_param("pressure_threshold", "0.05", "-",
                   "flag where the pressure gradient exceeds this"),
-       boolean_param("flag_expanding", "true",
-                  "false: flag only where the flow is not expanding (div v <= 0): the shock, not "
-                  "the smooth rarefied interior behind it, whose steep but expanding gradients "
-                  "the coarse FVM carries"),
+       boolean_param(
+           "flag_expanding", "true",
+           "false: flag only where the flow is not expanding (div v <= 0): the shock, not "
+           "the smooth rarefied interior behind it, whose steep but expanding gradients "
+           "the coarse FVM carries"),
        integer_param("active_width", "2", "cells", "active SPH cells around the flagged cells",
                      at_least(0.0)),
        integer_param("boundary_width", "2", "cells",
@@ -40,7 +43,13 @@ const SectionSpec& hybrid_section() {
        string_param("deposit", "\"conservative\"",
                     "particles -> cells: conservative (mass, momentum, energy; matched to the "
                     "FVM budget) or primitive-average (the paper's Eq. 24)",
-                    {"conservative", "primitive-average"})},
+                    {"conservative", "primitive-average"}),
+       string_param("deposit_weights", "\"tent\"",
+                    "a particle's share of each cell: tent (bilinear, a cell wide) or kernel "
+                    "(its Gaussian of smoothing length h, at most boundary_width cells / 3, "
+                    "integrated over the cell: no aliasing where particles are sparse; Toro 1-4 "
+                    "better, 5 worse; with boundary_width 1 worse than the tent)",
+                    {"tent", "kernel"})},
       {}};
   return spec;
 }
@@ -63,6 +72,8 @@ HybridParams read_hybrid_params(SectionReader& in) {
   p.gap_fill = in.small_integer("gap_fill");
   p.deposit = in.string("deposit") == "primitive-average" ? HybridDeposit::primitive_average
                                                           : HybridDeposit::conservative;
+  p.deposit_weights = in.string("deposit_weights") == "kernel" ? HybridDepositWeights::kernel
+                                                               : HybridDepositWeights::tent;
   return p;
 }
 
@@ -78,6 +89,8 @@ void write_hybrid_params(const HybridParams& p, SectionWriter& out) {
   out.integer("boundary_width", p.boundary_width);
   out.integer("gap_fill", p.gap_fill);
   out.string("deposit", hybrid_deposit_name(p.deposit));
+  out.string("deposit_weights",
+             p.deposit_weights == HybridDepositWeights::kernel ? "kernel" : "tent");
 }
 
 }  // namespace blast

@@ -23,6 +23,16 @@ enum class HybridDeposit {
 
 enum class HybridThresholdMode { normalised, absolute };
 
+/// How a particle's share of each cell is weighed in step 7 (grid_transfer.hpp).
+enum class HybridDepositWeights {
+  /// Bilinear (cloud-in-cell) weights of a cell's width: a particle reaches the four nearest
+  /// cell centres.
+  tent,
+  /// The particle's own Gaussian kernel of smoothing length h (at most boundary_width cells / 3,
+  /// so that the active cells next to the boundary ring are covered), integrated over each cell.
+  kernel,
+};
+
 struct HybridParams {
   int beta = 4;  ///< FVM cell size / particle spacing
   HybridThresholdMode threshold_mode = HybridThresholdMode::normalised;
@@ -37,6 +47,7 @@ struct HybridParams {
   int boundary_width = 2;  ///< cells of frozen boundary particles around the active ones
   int gap_fill = 4;        ///< gaps of up to 2 gap_fill cells between active cells are closed
   HybridDeposit deposit = HybridDeposit::conservative;
+  HybridDepositWeights deposit_weights = HybridDepositWeights::tent;
   friend bool operator==(const HybridParams&, const HybridParams&) = default;
 };
 

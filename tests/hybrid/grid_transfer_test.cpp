@@ -2,6 +2,8 @@
 #include "hybrid/grid_transfer.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <iostream>
 #include <random>
 
 #include "hybrid/injection_map.hpp"
@@ -123,6 +125,124 @@ TEST_CASE("deposited totals equal the particles' totals for any particle positio
   CHECK(dm == Approx(mass).epsilon(1e-13));
   CHECK(dmx == Approx(momentum_x).epsilon(1e-12));
   CHECK(de == Approx(energy).epsilon(1e-13));
+}
+
+namespace {
+
+/// A lattice of spacing (spacing_x, spacing_y) over the grid, from the low corner, at density
+/// rho and at rest, with h = 1.5 sqrt(spacing_x spacing_y) (the kernel factor of the paper).
+struct Lattice {
+  std::vector<double> x, y, vx, vy, rho, p, m, e, h;
+  [[nodiscard]] DepositingParticles view() const {
+    return {x.size(),   x.data(), y.data(), vx.data(), vy.data(),
+            rho.data(), p.data(), m.data(), e.data(),  h.data()};
+  }
+};
+
+Lattice lattice(const GridGeometry& g, double spacing_x, double spacing_y, double density) {
+  Lattice l;
+  const int columns = static_cast<int>(std::lround(g.nx * g.dx / spacing_x));
+  const int rows = static_cast<int>(std::lround(g.ny * g.dy / spacing_y));
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      l.x.push_back(g.x_min + (c + 0.5) * spacing_x),
+          l.y.push_back(g.y_min + (r + 0.5) * spacing_y);
+      l.vx.push_back(0.0), l.vy.push_back(0.0), l.rho.push_back(density), l.p.push_back(1.0);
+      l.m.push_back(density * spacing_x * spacing_y), l.e.push_back(2.5);
+      l.h.push_back(1.5 * std::sqrt(spacing_x * spacing_y));
+    }
+  }
+  return l;
+}
+
+double largest_mass_deviation(const Deposit& d, double density) {
+  double worst = 0.0;
+  for (double mass : d.mass) worst = std::max(worst, std::abs(mass / density - 1.0));
+  return worst;
+}
+
+}  // namespace
+
+// A rarefied lattice, 1.74 columns per cell (Toro's test 1 laid its plateau at 0.0117 for cells
+// of 0.02): the tent weights alias (each cell's share depends on where the columns fall), the
+// kernel weights give the density back. Measured: tent 5.7e-2, kernel 1.5e-5 (largest relative
+// deviation of a cell's mass).
+TEST_CASE("kernel deposit weights give a sparse lattice's density back where the tent aliases",
+          "[hybrid]") {
+  const GridGeometry g = grid(23, 4);  // 23 cells: 40 columns of 2.3 lattice spacings
+  const double spacing = g.dx / 4.0, density = 0.43;
+  const Lattice l = lattice(g, 2.3 * spacing, spacing, density);
+  GridSides periodic;
+  periodic.periodic_x = periodic.periodic_y = true;
+  const double tent = largest_mass_deviation(deposit_particles(g, l.view(), periodic), density);
+  DepositKernel kernel{true, 2.0 * g.dx / 3.0};  // the cap of a two-cell boundary ring
+  const double smooth =
+      largest_mass_deviation(deposit_particles(g, l.view(), periodic, kernel), density);
+  std::cout << "sparse lattice, largest cell mass deviation: tent " << tent << ", kernel " << smooth
+            << "\n";
+  CHECK(tent > 1e-2);
+  CHECK(smooth < 1e-4);
+}
+
+// The kernel weights of a full lattice (4 x 4 per cell, h = 1.5 spacings, reaching a cell and an
+// eighth): uniform cells at outflow and periodic sides (a whole number of lattice periods per
+// cell: the Gaussian's aliasing integrates out) and the totals to round-off. At reflecting sides
+// the shares that fall across a wall come back as the mirror particles' would: the same cells as
+// a deposit of the lattice and its mirror image (normal velocity reversed) on a grid two cells
+// wider on each side.
+TEST_CASE("kernel deposit weights: a full lattice is uniform, totals kept, walls mirrored",
+          "[hybrid]") {
+  const GridGeometry g = grid(6, 5);
+  const double spacing = g.dx / 4.0, density = 1.3, velocity = 0.2;
+  Lattice l = lattice(g, spacing, spacing, density);
+  for (double& v : l.vx) v = velocity;
+  const DepositKernel kernel{true, 2.0 * g.dx / 3.0};
+  for (int periodic = 0; periodic < 2; ++periodic) {
+    GridSides sides;  // outflow: shares beyond a side are folded back onto the edge cell
+    sides.periodic_x = sides.periodic_y = periodic == 1;
+    const Deposit d = deposit_particles(g, l.view(), sides, kernel);
+    INFO("periodic " << periodic);
+    double mass = 0.0, momentum = 0.0;
+    for (std::size_t c = 0; c < d.mass.size(); ++c) {
+      mass += d.mass[c] * g.cell_area(), momentum += d.momentum_x[c] * g.cell_area();
+    }
+    const double total = density * g.nx * g.ny * g.cell_area();
+    CHECK(mass == Approx(total).epsilon(1e-14));
+    CHECK(momentum == Approx(total * velocity).epsilon(1e-14));
+    CHECK(largest_mass_deviation(d, density) < 1e-13);
+  }
+  // Wider kernels for the walls (h = 0.6 cells, reaching 1.8): shares that cross a wall by more
+  // than a cell must land in the second cell from it, not the first.
+  for (double& h : l.h) h = 0.6 * g.dx;
+  GridSides walls;
+  walls.reflect_x_low = walls.reflect_x_high = true;
+  walls.periodic_y = true;
+  const Deposit d = deposit_particles(g, l.view(), walls, kernel);
+  GridGeometry wide = g;
+  wide.nx = g.nx + 4;
+  wide.x_min = g.x_min - 2.0 * g.dx;
+  Lattice mirrored = lattice(wide, spacing, spacing, density);
+  const double x_max = g.x_min + g.nx * g.dx;
+  for (std::size_t n = 0; n < mirrored.x.size(); ++n) {
+    const bool inside = mirrored.x[n] > g.x_min && mirrored.x[n] < x_max;
+    mirrored.vx[n] = inside ? velocity : -velocity;
+    mirrored.h[n] = 0.6 * g.dx;
+  }
+  GridSides wide_sides;
+  wide_sides.periodic_y = true;
+  const Deposit w = deposit_particles(wide, mirrored.view(), wide_sides, kernel);
+  double edge_momentum = 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
+      const std::size_t cw = static_cast<std::size_t>(j) * wide.nx + (i + 2);
+      REQUIRE(d.mass[c] == Approx(w.mass[cw]).epsilon(1e-12));
+      REQUIRE(d.momentum_x[c] == Approx(w.momentum_x[cw]).epsilon(1e-12).margin(1e-15));
+      if (i == 0) edge_momentum += d.momentum_x[c];
+    }
+  }
+  // The walls took something off: the edge cells hold less than the lattice's own momentum.
+  CHECK(edge_momentum < 0.99 * density * velocity * g.ny);
 }
 
 TEST_CASE("injection sites continue the particle lattice", "[hybrid]") {

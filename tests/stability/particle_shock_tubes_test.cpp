@@ -62,8 +62,10 @@ struct TubeResult {
   long steps = 0;
 };
 
-TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
-  const Scene scene = particle_tube(t, method, along_x);
+TubeResult run_tube(const ShockTube& t, Method method, bool along_x,
+                    HybridDepositWeights weights = HybridDepositWeights::tent) {
+  Scene scene = particle_tube(t, method, along_x);
+  scene.hybrid.deposit_weights = weights;
   const std::unique_ptr<Simulation> simulation = make_simulation(scene);
   const Totals before = simulation->totals();
   const RunSummary summary = run_simulation(scene, *simulation, {});
@@ -95,11 +97,23 @@ TubeResult run_tube(const ShockTube& t, Method method, bool along_x) {
     const GridView grid = *simulation->grid();
     r.l1 = density_l1_error(scene, *grid.geometry, *grid.conserved, summary.time);
   }
-  std::cout << t.name << (method == Method::sph ? " SPH" : " hybrid") << (along_x ? " x" : " y")
-            << ": " << r.steps << " steps, L1 density error " << r.l1 << ", mass change "
-            << r.mass_change << ", balance through the ends: mass " << r.balance.mass
-            << ", momentum " << r.balance.momentum << ", energy " << r.balance.energy << "\n";
+  std::cout << t.name << (method == Method::sph ? " SPH" : " hybrid")
+            << (weights == HybridDepositWeights::kernel ? " (kernel weights)" : "")
+            << (along_x ? " x" : " y") << ": " << r.steps << " steps, L1 density error " << r.l1
+            << ", mass change " << r.mass_change << ", balance through the ends: mass "
+            << r.balance.mass << ", momentum " << r.balance.momentum << ", energy "
+            << r.balance.energy << "\n";
   return r;
+}
+
+/// L1 density error of the FVM alone on the hybrid's coarse grid (along x).
+double coarse_fvm_l1(const ShockTube& t) {
+  Scene coarse = particle_tube(t, Method::hybrid, true);
+  coarse.method = Method::fvm;
+  FvmSimulation fvm(coarse);
+  const RunSummary summary = run_simulation(coarse, fvm, {});
+  REQUIRE(summary.outcome.completed);
+  return density_l1_error(coarse, fvm.solver().geometry(), fvm.solver().conserved(), summary.time);
 }
 
 }  // namespace
@@ -144,6 +158,27 @@ constexpr Expected k_expected[] = {{6.7e-3, 1.17e-2, 6.5e-8},
                                    {0.128, 0.146, 1.9e-5},
                                    {0.0, 1.2, 1e-13}};
 
+namespace {
+
+/// The hybrid on tube t along x and along y with the given deposit weights: the two runs agree
+/// and each keeps within `bound`'s L1 and balance. Returns the run along x.
+TubeResult check_hybrid_tube(const ShockTube& t, HybridDepositWeights weights,
+                             const Expected& bound) {
+  const TubeResult x = run_tube(t, Method::hybrid, true, weights);
+  const TubeResult y = run_tube(t, Method::hybrid, false, weights);
+  INFO(t.name);
+  // The same run turned by 90 degrees; not bit-for-bit (the SPH sums and the deposit add in
+  // another order along y): measured 3.4e-9 relative on test 5 with two threads, 0 with one.
+  CHECK(std::abs(x.l1 - y.l1) <= 1e-7 * x.l1);
+  for (const TubeResult& r : {x, y}) {
+    CHECK(r.l1 < bound.hybrid_l1);
+    CHECK(std::max({r.balance.mass, r.balance.momentum, r.balance.energy}) < bound.hybrid_balance);
+  }
+  return x;
+}
+
+}  // namespace
+
 TEST_CASE("SPH on Toro's five Riemann problems, in x and y", "[stability][sph]") {
   for (int k = 0; k < 5; ++k) {
     const ShockTube& t = k_toro[k];
@@ -164,17 +199,35 @@ TEST_CASE("SPH on Toro's five Riemann problems, in x and y", "[stability][sph]")
 TEST_CASE("the hybrid on Toro's five Riemann problems, in x and y", "[stability][hybrid]") {
   for (int k = 0; k < 5; ++k) {
     const ShockTube& t = k_toro[k];
-    const TubeResult x = run_tube(t, Method::hybrid, true);
-    const TubeResult y = run_tube(t, Method::hybrid, false);
+    check_hybrid_tube(t, HybridDepositWeights::tent, k_expected[k]);
+  }
+}
+
+// [hybrid] deposit_weights = "kernel" (hybrid/grid_transfer.hpp: each particle's share of a cell
+// is the integral of its Gaussian over the cell, h at most boundary_width / 3 cells). Measured
+// (24 Dec 2026), L1 density of the coarse cells, kernel / tent / coarse FVM alone: 6.07e-3 /
+// 9.04e-3 / 7.77e-3, 2.20e-2 / 2.64e-2 / 1.42e-2, 8.56e-2 / 9.65e-2 / 0.165, 9.63e-2 / 0.112 /
+// 0.190, 0.987 / 0.924 / 0.972: better than the tent on tests 1-4 (the tent's cells alias where
+// the rarefied particles are sparse), worse on test 5, whose balance through the ends is also
+// 1.4e-10 instead of round-off (the disturbances now reach the end cells). So on test 1, 3 and
+// 4 the hybrid beats its own coarse grid, checked here; tests 2 and 5 are not. The bounds are
+// the measured values + 30 %, as above.
+TEST_CASE("the hybrid with kernel deposit weights on Toro's five Riemann problems",
+          "[stability][hybrid]") {
+  constexpr Expected k_kernel[] = {{0.0, 7.9e-3, 4.7e-8},
+                                   {0.0, 2.9e-2, 4.3e-4},
+                                   {0.0, 0.111, 1.1e-8},
+                                   {0.0, 0.125, 1.9e-5},
+                                   {0.0, 1.28, 1.9e-10}};
+  for (int k = 0; k < 5; ++k) {
+    const ShockTube& t = k_toro[k];
+    const TubeResult x = check_hybrid_tube(t, HybridDepositWeights::kernel, k_kernel[k]);
+    if (k == 1 || k == 4) continue;
+    const double fvm_l1 = coarse_fvm_l1(t);
+    std::cout << t.name << ": L1 density hybrid with kernel weights " << x.l1
+              << ", coarse FVM alone " << fvm_l1 << "\n";
     INFO(t.name);
-    // The same run turned by 90 degrees; not bit-for-bit (the SPH sums and the deposit add in
-    // another order along y): measured 3.4e-9 relative on test 5 with two threads, 0 with one.
-    CHECK(std::abs(x.l1 - y.l1) <= 1e-7 * x.l1);
-    for (const TubeResult& r : {x, y}) {
-      CHECK(r.l1 < k_expected[k].hybrid_l1);
-      CHECK(std::max({r.balance.mass, r.balance.momentum, r.balance.energy}) <
-            k_expected[k].hybrid_balance);
-    }
+    CHECK(x.l1 < fvm_l1);
   }
 }
 
@@ -211,13 +264,7 @@ TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coars
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
     const TubeResult hybrid = run_tube(t, Method::hybrid, true);
-    Scene coarse = particle_tube(t, Method::hybrid, true);
-    coarse.method = Method::fvm;
-    FvmSimulation fvm(coarse);
-    const RunSummary summary = run_simulation(coarse, fvm, {});
-    REQUIRE(summary.outcome.completed);
-    const double fvm_l1 =
-        density_l1_error(coarse, fvm.solver().geometry(), fvm.solver().conserved(), summary.time);
+    const double fvm_l1 = coarse_fvm_l1(t);
     std::cout << t.name << ": L1 density hybrid " << hybrid.l1 << ", coarse FVM alone " << fvm_l1
               << "\n";
     INFO(t.name);
