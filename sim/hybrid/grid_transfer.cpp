@@ -54,16 +54,20 @@ int interior_index(int index, int count, bool periodic, bool reflect_low, bool r
   return index;
 }
 
-/// Adds weight w of particle n to interior cell (i, j).
+/// Particle n's total energy m (e + |v|^2 / 2), which every share of it carries.
+double total_energy(const DepositingParticles& p, std::size_t n) {
+  const double speed2 = p.velocity_x[n] * p.velocity_x[n] + p.velocity_y[n] * p.velocity_y[n];
+  return p.mass[n] * (p.internal_energy[n] + 0.5 * speed2);
+}
+
+/// Adds weight w of particle n (total energy `energy`) to interior cell (i, j).
 void accumulate(Deposit& d, const GridGeometry& g, const DepositingParticles& p, std::size_t n,
-                int i, int j, double w, bool mirrored_x, bool mirrored_y) {
+                double energy, int i, int j, double w, bool mirrored_x, bool mirrored_y) {
   // The share that falls across a reflecting wall is the mirror particle's: its normal velocity
   // is the opposite one.
   const double vx = mirrored_x ? -p.velocity_x[n] : p.velocity_x[n];
   const double vy = mirrored_y ? -p.velocity_y[n] : p.velocity_y[n];
   const double inverse_area = 1.0 / g.cell_area();
-  const double speed2 = vx * vx + vy * vy;
-  const double total_energy = p.mass[n] * (p.internal_energy[n] + 0.5 * speed2);
   const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
   d.weight[c] += w;
   d.density[c] += w * p.density[n];
@@ -73,7 +77,7 @@ void accumulate(Deposit& d, const GridGeometry& g, const DepositingParticles& p,
   d.mass[c] += w * p.mass[n] * inverse_area;
   d.momentum_x[c] += w * p.mass[n] * vx * inverse_area;
   d.momentum_y[c] += w * p.mass[n] * vy * inverse_area;
-  d.energy[c] += w * total_energy * inverse_area;
+  d.energy[c] += w * energy * inverse_area;
 }
 
 /// The shares along one axis of a Gaussian exp(-(x - centre)^2 / h^2) / (sqrt(pi) h), cut at
@@ -113,13 +117,14 @@ Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p, G
   if (!kernel.enabled) {
     for (std::size_t n = 0; n < p.count; ++n) {
       const Stencil s = bilinear_stencil(g, p.x[n], p.y[n]);
+      const double energy = total_energy(p, n);
       for (int corner = 0; corner < 4; ++corner) {
         const double w = s.weight[static_cast<std::size_t>(corner)];
         if (w == 0.0) continue;
         bool mirrored_x = false, mirrored_y = false;
         const int i = cell_x(s.i + (corner & 1), mirrored_x);
         const int j = cell_y(s.j + (corner >> 1), mirrored_y);
-        accumulate(d, g, p, n, i, j, w, mirrored_x, mirrored_y);
+        accumulate(d, g, p, n, energy, i, j, w, mirrored_x, mirrored_y);
       }
     }
     return d;
@@ -135,6 +140,7 @@ Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p, G
     share_y.resize(static_cast<std::size_t>(j1 - j0 + 1));
     axis_shares(p.x[n], h, g.x_min, g.dx, i0, share_x);
     axis_shares(p.y[n], h, g.y_min, g.dy, j0, share_y);
+    const double energy = total_energy(p, n);
     for (int raw_j = j0; raw_j <= j1; ++raw_j) {
       bool mirrored_y = false;
       const int j = cell_y(raw_j, mirrored_y);
@@ -144,7 +150,7 @@ Deposit deposit_particles(const GridGeometry& g, const DepositingParticles& p, G
         if (w == 0.0) continue;
         bool mirrored_x = false;
         const int i = cell_x(raw_i, mirrored_x);
-        accumulate(d, g, p, n, i, j, w, mirrored_x, mirrored_y);
+        accumulate(d, g, p, n, energy, i, j, w, mirrored_x, mirrored_y);
       }
     }
   }

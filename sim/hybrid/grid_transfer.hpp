@@ -76,10 +76,11 @@ struct DepositKernel {
 
 /// Sums over the particles, per interior cell, of the tent (or kernel) weights and weighted
 /// quantities.
-/// Weights that fall on ghost cells (particles within half a cell of the domain edge) go to the
-/// interior cell they stand for across a periodic side, and are folded back onto the edge cell
-/// otherwise, so nothing is lost (and a uniform lattice gives every cell the same weight);
-/// reflecting sides fold them with the normal velocity reversed (the mirror particle's share).
+/// Weights that fall on ghost cells (particles near the domain edge) go to the interior cell
+/// they stand for across a periodic side, to their mirror-image cell across a reflecting side
+/// with the normal velocity reversed (the mirror particle's share), and are folded back onto
+/// the edge cell beyond an outflow side, so nothing is lost (and a uniform lattice gives every
+/// cell the same weight).
 struct Deposit {
   std::vector<double> weight;  ///< sum_i w_ia, [ny][nx]
   // primitive_average: sum_i w_ia f_i

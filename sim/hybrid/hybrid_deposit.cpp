@@ -22,7 +22,7 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
   const sph::ParticleArrays& p = sph_->particles();
   const bool conservative = params_.deposit == HybridDeposit::conservative;
   // Conservative deposits take every particle, so that the active cells next to the boundary
-  // ring see full tent weights; Eq. 24 averages the active particles only, as the paper does.
+  // ring see full weights; Eq. 24 averages the active particles only, as the paper does.
   std::vector<double> x, y, vx, vy, rho, pr, m, e, h;
   const GridGeometry& grid = fvm_.geometry();
   const double x_max = grid.x_min + grid.nx * grid.dx, y_max = grid.y_min + grid.ny * grid.dy;
@@ -56,7 +56,7 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
                                 sides_, kernel);
 
   ConservedFields& u = fvm_.conserved();
-  // A cell takes the particles' values where their tent weights reach it (the weights of one
+  // A cell takes the particles' values where their weights reach it (the weights of one
   // particle sum to 1; a full lattice gives beta^2 per cell); cells the particles have left keep
   // the FVM's values. Eq. 24's average needs a few particles (a quarter lattice). The
   // conservative deposit is the particles' content wherever it lands, so two particles' worth
