@@ -27,7 +27,14 @@ option(BLAST_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang onl
 # pair solver's branch-free selects) keep the neighbour loops scalar, `omp simd` or not
 # (bench_sph, 100k particles, one thread: the pilot density 0.35 -> 0.17 s, the summation
 # density 2.4x faster, HLLC steps 1.7x).
-set(BLAST_OPT_FLAGS -O3 -ffp-contract=off -fno-trapping-math)
+# -fno-math-errno changes no result either (nothing reads errno after a math call); without it
+# GCC keeps every loop with a std::sqrt scalar ("control flow in loop": a call to sqrt for
+# negative arguments, to set errno). It used to be set file by file (the FVM sweeps, the GSPH
+# pair loop), and a benchmark that instantiated the inline pair Riemann batch elsewhere got a
+# scalar copy, which the linker then kept for the whole program: 1.0e7 problems a second
+# against 4.5e7 (bench_sph --benchmark_filter=floor). States of sedov-sph, seed-blast and
+# sod-hybrid and every fvm_bit_check case are bit for bit as with the per-file flags.
+set(BLAST_OPT_FLAGS -O3 -ffp-contract=off -fno-trapping-math -fno-math-errno)
 if(BLAST_NATIVE)
   list(APPEND BLAST_OPT_FLAGS -march=native)
 endif()

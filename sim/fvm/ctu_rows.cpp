@@ -10,7 +10,7 @@
 //   factor by the narrowest type, and 16 lanes of doubles take two registers per value and
 //   spill (check with -fdump-tree-vect-details, "vectorization factor");
 // - min_value rather than nested std::min (reconstruction.hpp);
-// - -fno-math-errno for this file (sim/fvm/CMakeLists.txt), without which no sqrt vectorises.
+// - -fno-math-errno (BLAST_OPT_FLAGS, the top CMakeLists.txt), without which no sqrt vectorises.
 #include "fvm/ctu_rows.hpp"
 
 #include <algorithm>
