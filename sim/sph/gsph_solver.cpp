@@ -244,12 +244,16 @@ void GsphSolver::prepare() {
   ghosts_.build(particles_, real_, box_, pilot_reach);
   lap(times_.ghosts, clock);
 
-  // Pilot density with 2h, then h (Eqs. 19-20). Queries of radius 2 support h_i span about
-  // nine cells of support h_min / 2 per axis; each row is cut to the disc
-  // (CellList::for_each_range_in_disc): about 1.34 candidates per particle inside, 1.61 for the
-  // square. (Cells half as wide scan fewer, 1.16, but measured slower: twice the rows, shorter.)
+  // Pilot density with 2h, then h (Eqs. 19-20), scanning cells of support h_min: a query of
+  // radius 2 support h_i spans about five rows of them, each cut to the disc
+  // (CellList::for_each_range_in_disc). Rows cost more than the candidates they waste: cells
+  // half that size scanned fewer candidates but ran slower, most in a hybrid, where h_min (the
+  // shock's compressed shell) is far below most particles' h. Measured 24 Dec 2026, pilot time
+  // with cells of support h_min / 2 -> support h_min: bench_sph (100k, uniform h) 19.4 -> 17.3 %
+  // of a step; seed-blast 0.73 -> 0.51 s (one thread); blast-1kt-hybrid-quadrant 11.5 -> 8.0 s
+  // (two threads, its wall 41.8 -> 38.5 s). Cells of 0.75 and 1.25 support h_min: within 5 %.
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
-               0.5 * support * min_smoothing_length());
+               support * min_smoothing_length());
   update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
   lap(times_.smoothing_length, clock);
 
@@ -265,10 +269,13 @@ void GsphSolver::update_neighbours_and_density() {
   const double support = Kernel::support;
   ghosts_.build(particles_, real_, box_, support * max_smoothing_length());
   lap(times_.ghosts, clock);
-  // Cells of support h_min / 4 for the lists: the disc-cut gathers (radius support h) scan
-  // about 1.3 candidates per neighbour, 2.0 with the square of cells twice as wide.
+  // Cells of 0.75 support h_min for the lists, by the same measure as the pilot's above (disc-cut
+  // gathers of radius support h_i: about three rows for h_min): against support h_min / 4, the
+  // lists' time in bench_sph 13.7 -> 11.2 % of a step, seed-blast 0.67 -> 0.50 s,
+  // blast-1kt-hybrid-quadrant 8.7 -> 6.0 s (two threads, wall 38.5 -> 33.9 s); 0.5 and 1.0
+  // support h_min in between.
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
-               0.25 * support * min_smoothing_length());
+               0.75 * support * min_smoothing_length());
   build_neighbour_list(cells_, particles_.x.data(), particles_.y.data(), particles_.h.data(), real_,
                        support, neighbours_, neighbour_scratch_);
   lap(times_.neighbours, clock);
