@@ -25,7 +25,12 @@ void update_smoothing_lengths(ParticleArrays& p, std::size_t real, const CellLis
   const double* sx = cells.sorted_x().data();
   const double* sy = cells.sorted_y().data();
   const long count = static_cast<long>(real);
-#pragma omp parallel for schedule(static, 256) if (count >= kParallelPairLoops)
+  // Chunks to the threads as they come free: the work per particle varies in runs along the
+  // sorted order (a hybrid's frozen particles, skipped here, lie together; so do small and
+  // large h), so equal static shares were unequal work (seed-blast on two threads, 24 Dec 2026:
+  // this loop, the summation density's and the gradients' 4-7 % faster than with static chunks
+  // of 256). Each particle's sum is its own: the same bits either way.
+#pragma omp parallel for schedule(dynamic, 128) if (count >= kParallelPairLoops)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     if (!is_active(p, i)) continue;
@@ -57,7 +62,8 @@ template <class Kernel>
 void summation_density(ParticleArrays& p, const NeighbourList& list) {
   const long count = static_cast<long>(list.owners());
   const std::uint32_t* index = list.index.data();
-#pragma omp parallel for schedule(static, 256) if (count >= kParallelPairLoops)
+  // Dynamic chunks, as update_smoothing_lengths' loop.
+#pragma omp parallel for schedule(dynamic, 128) if (count >= kParallelPairLoops)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     if (!is_active(p, i)) continue;

@@ -11,7 +11,8 @@ void compute_gradients(ParticleArrays& p, const NeighbourList& list) {
   const std::uint32_t* index = list.index.data();
   const double *x = p.x.data(), *y = p.y.data(), *m = p.mass.data(), *rho = p.density.data();
   const double *pr = p.pressure.data(), *vx = p.vx.data(), *vy = p.vy.data();
-#pragma omp parallel for schedule(static, 256) if (count >= kParallelPairLoops)
+  // Dynamic chunks, as the pilot density's loop (density.cpp): the same bits either way.
+#pragma omp parallel for schedule(dynamic, 128) if (count >= kParallelPairLoops)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const double xi = x[i], yi = y[i], inv_h = 1.0 / p.h[i];
