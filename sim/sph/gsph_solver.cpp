@@ -251,7 +251,8 @@ void GsphSolver::prepare() {
   // shock's compressed shell) is far below most particles' h. Measured 24 Dec 2026, pilot time
   // with cells of support h_min / 2 -> support h_min: bench_sph (100k, uniform h) 19.4 -> 17.3 %
   // of a step; seed-blast 0.73 -> 0.51 s (one thread); blast-1kt-hybrid-quadrant 11.5 -> 8.0 s
-  // (two threads, its wall 41.8 -> 38.5 s). Cells of 0.75 and 1.25 support h_min: within 5 %.
+  // (two threads, its share of the run 27.6 -> 20.7 %). Cells of 0.75 and 1.25 support h_min:
+  // within 5 %.
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
                support * min_smoothing_length());
   update_smoothing_lengths<Kernel>(particles_, real_, cells_, params_.kernel_factor);
@@ -272,7 +273,8 @@ void GsphSolver::update_neighbours_and_density() {
   // Cells of 0.75 support h_min for the lists, by the same measure as the pilot's above (disc-cut
   // gathers of radius support h_i: about three rows for h_min): against support h_min / 4, the
   // lists' time in bench_sph 13.7 -> 11.2 % of a step, seed-blast 0.67 -> 0.50 s,
-  // blast-1kt-hybrid-quadrant 8.7 -> 6.0 s (two threads, wall 38.5 -> 33.9 s); 0.5 and 1.0
+  // blast-1kt-hybrid-quadrant 8.7 -> 6.0 s (two threads, share of the run 22.7 -> 17.8 %); 0.5
+  // and 1.0
   // support h_min in between.
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
                0.75 * support * min_smoothing_length());
