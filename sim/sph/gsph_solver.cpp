@@ -274,8 +274,7 @@ void GsphSolver::update_neighbours_and_density() {
   // gathers of radius support h_i: about three rows for h_min): against support h_min / 4, the
   // lists' time in bench_sph 13.7 -> 11.2 % of a step, seed-blast 0.67 -> 0.50 s,
   // blast-1kt-hybrid-quadrant 8.7 -> 6.0 s (two threads, share of the run 22.7 -> 17.8 %); 0.5
-  // and 1.0
-  // support h_min in between.
+  // and 1.0 support h_min in between.
   cells_.build(particles_.x.data(), particles_.y.data(), particles_.size(),
                0.75 * support * min_smoothing_length());
   build_neighbour_list(cells_, particles_.x.data(), particles_.y.data(), particles_.h.data(), real_,
