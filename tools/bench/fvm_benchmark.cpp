@@ -15,13 +15,13 @@
 // get only part of a core, the last one still measures the cost per core.
 #include <benchmark/benchmark.h>
 #include <omp.h>
-#include <time.h>
 
 #include <algorithm>
 #include <vector>
 
 #include "fvm/ctu_solver.hpp"
 #include "fvm/initial_conditions.hpp"
+#include "process_cpu_time.hpp"
 #include "scene/scene.hpp"
 
 namespace {
@@ -39,12 +39,6 @@ Scene blast_scene(int cells) {
   charge.state = {1.0, 0.0, 0.0, 1000.0};
   s.regions.push_back(charge);
   return s;
-}
-
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 /// Advances `steps` steps with the run's time control (first step 1% of CFL, growth <= 2x).
@@ -77,10 +71,10 @@ void BM_CtuAdvance(benchmark::State& state) {
     state.PauseTiming();
     solver.conserved() = start;
     state.ResumeTiming();
-    const double cpu_before = process_cpu_seconds();
+    const double cpu_before = bench::process_cpu_seconds();
     solver.advance(dt);
     benchmark::ClobberMemory();
-    cpu_seconds += process_cpu_seconds() - cpu_before;
+    cpu_seconds += bench::process_cpu_seconds() - cpu_before;
   }
   const double zones = static_cast<double>(solver.geometry().nx) * solver.geometry().ny;
   state.counters["zone_updates_per_s"] = benchmark::Counter(

@@ -11,9 +11,9 @@
 #include <omp.h>
 
 #include <cmath>
-#include <ctime>
 #include <random>
 
+#include "process_cpu_time.hpp"
 #include "run/simulation.hpp"
 #include "sph/gsph_solver.hpp"
 #include "sph/lattice.hpp"
@@ -43,13 +43,6 @@ sph::GsphSolver make_box(int side, RiemannSolverKind riemann) {
   return sph::GsphSolver(std::move(particles), sph_box(scene), IdealGas{1.4}, scene.sph);
 }
 
-/// CPU seconds used by every thread of the process so far.
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 void step(benchmark::State& state, RiemannSolverKind riemann) {
   const int side = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
@@ -63,9 +56,9 @@ void step(benchmark::State& state, RiemannSolverKind riemann) {
   const sph::StageTimes before = solver.stage_times();
   const long steps_before = solver.counters().steps;
   const long pairs_before = solver.counters().pairs;
-  const double cpu_start = process_cpu_seconds();
+  const double cpu_start = bench::process_cpu_seconds();
   for (auto _ : state) solver.advance(dt);
-  const double cpu = process_cpu_seconds() - cpu_start;
+  const double cpu = bench::process_cpu_seconds() - cpu_start;
   const sph::StageTimes& t = solver.stage_times();
   const double total = t.total() - before.total();
   const double n = static_cast<double>(side) * side;

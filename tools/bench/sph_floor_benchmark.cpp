@@ -17,10 +17,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <ctime>
 #include <random>
 #include <vector>
 
+#include "process_cpu_time.hpp"
 #include "sph/kernels.hpp"
 #include "sph/pair_riemann.hpp"
 
@@ -32,28 +32,9 @@ using namespace blast;
 constexpr double kKernelEvaluationsPerStep = 254.0 + 64.0 + 64.0 + 2.0 * 33.8;
 constexpr double kPairsPerStep = 33.8;
 
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-/// Kernel evaluations per CPU-second, measured once and shared by both benchmarks' ceilings.
-double& kernel_rate() {
-  static double rate = 0.0;
-  return rate;
-}
-double& riemann_rate() {
-  static double rate = 0.0;
-  return rate;
-}
-
-void report_ceiling(benchmark::State& state) {
-  if (kernel_rate() > 0.0 && riemann_rate() > 0.0) {
-    state.counters["ceiling"] =
-        1.0 / (kKernelEvaluationsPerStep / kernel_rate() + kPairsPerStep / riemann_rate());
-  }
-}
+/// Kernel evaluations per CPU-second, as kernel_sum_floor (registered first) measured them: the
+/// Riemann benchmark's ceiling counter needs both rates.
+double kernel_rate = 0.0;
 
 void kernel_sum_floor(benchmark::State& state) {
   // 4096 candidates (64 kB of coordinates) uniform in the disc of the support 3h, h = 1.
@@ -69,7 +50,7 @@ void kernel_sum_floor(benchmark::State& state) {
   const double* cy = y.data();
   constexpr double inv_h = 1.0;
   long evaluations = 0;
-  const double start = cpu_seconds();
+  const double start = bench::process_cpu_seconds();
   for (auto _ : state) {
     double total = 0.0;
     for (int centre = 0; centre < 64; ++centre) {
@@ -85,9 +66,8 @@ void kernel_sum_floor(benchmark::State& state) {
     benchmark::DoNotOptimize(total);
     evaluations += 64L * kCandidates;
   }
-  kernel_rate() = static_cast<double>(evaluations) / (cpu_seconds() - start);
-  state.counters["evaluations_per_cpu_s"] = kernel_rate();
-  report_ceiling(state);
+  kernel_rate = static_cast<double>(evaluations) / (bench::process_cpu_seconds() - start);
+  state.counters["evaluations_per_cpu_s"] = kernel_rate;
 }
 
 void pair_riemann_floor(benchmark::State& state) {
@@ -108,15 +88,18 @@ void pair_riemann_floor(benchmark::State& state) {
     problems.u_r[k] = 0.05 * c * u(rng);
   }
   long solved = 0;
-  const double start = cpu_seconds();
+  const double start = bench::process_cpu_seconds();
   for (auto _ : state) {
     batch.solve(gas);
     benchmark::DoNotOptimize(batch.star(kProblems - 1).pressure);
     solved += static_cast<long>(kProblems);
   }
-  riemann_rate() = static_cast<double>(solved) / (cpu_seconds() - start);
-  state.counters["problems_per_cpu_s"] = riemann_rate();
-  report_ceiling(state);
+  const double riemann_rate = static_cast<double>(solved) / (bench::process_cpu_seconds() - start);
+  state.counters["problems_per_cpu_s"] = riemann_rate;
+  if (kernel_rate > 0.0) {  // not when a filter left kernel_sum_floor out
+    state.counters["ceiling"] =
+        1.0 / (kKernelEvaluationsPerStep / kernel_rate + kPairsPerStep / riemann_rate);
+  }
 }
 
 BENCHMARK(kernel_sum_floor)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
