@@ -49,7 +49,14 @@ const SectionSpec& hybrid_section() {
                     "(its Gaussian of smoothing length h, at most boundary_width cells / 3, "
                     "integrated over the cell: no aliasing where particles are sparse; Toro 1-4 "
                     "better, 5 worse; with boundary_width 1 worse than the tent)",
-                    {"tent", "kernel"})},
+                    {"tent", "kernel"}),
+       real_param("hold_fraction", "0", "-",
+                  "0: off; else cells leaving the SPH region stay boundary cells (particles kept, "
+                  "frozen) while the regions of the thresholds x hold_fraction hold them: no "
+                  "re-laying where flags flicker at the thresholds (a shock out through an "
+                  "open end and LeBlanc better; Toro 5, configuration 3, a planar blast and the "
+                  "1 kt blast's radius worse)",
+                  in_range({0.0, true}, {1.0, false}))},
       {}};
   return spec;
 }
@@ -74,6 +81,7 @@ HybridParams read_hybrid_params(SectionReader& in) {
                                                           : HybridDeposit::conservative;
   p.deposit_weights = in.string("deposit_weights") == "kernel" ? HybridDepositWeights::kernel
                                                                : HybridDepositWeights::tent;
+  p.hold_fraction = in.real("hold_fraction");
   return p;
 }
 
@@ -91,6 +99,7 @@ void write_hybrid_params(const HybridParams& p, SectionWriter& out) {
   out.string("deposit", hybrid_deposit_name(p.deposit));
   out.string("deposit_weights",
              p.deposit_weights == HybridDepositWeights::kernel ? "kernel" : "tent");
+  out.real("hold_fraction", p.hold_fraction);
 }
 
 }  // namespace blast

@@ -187,8 +187,59 @@ std::vector<std::int8_t> HybridSimulation::current_regions() const {
       hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
                                params_.active_width, params_.boundary_width, params_.gap_fill,
                                sides_);
+  hold_leaving_cells(region);
   hold_inflow_sides(region);
   return region;
+}
+
+// [hybrid] hold_fraction: a cell that was in the SPH region and would leave it stays a boundary
+// cell while the regions of the lowered thresholds (flags at hold_fraction x the thresholds,
+// grown as the real ones) still hold it. Its particles stay, frozen and drifting with the FVM's
+// gas as every boundary particle, and become active again in place if the cell does. Without
+// it a cell whose flags sit at a threshold (the deposited cells' values fluctuate there) leaves
+// the region, loses its particles and is laid anew on the lattice a step or two later, next to
+// particles whose spacing the flow has changed, and every such junction sends out a disturbance.
+// It depends only on the saved cell regions and the FVM state, so restarts keep it.
+// Measured with 0.5 against off (24 Dec 2026): Sod's shock out through an open end
+// (particle_2d_test.cpp) leaves the post-shock state in x > 0.9 0.85 / 1.15 / 1.90 % off in
+// density / pressure / velocity instead of 3.9 / 5.5 / 5.2 %, with 4 quick re-entries instead
+// of 176; LeBlanc's L1 7.4e-3 (1.66e-2); Toro 2 2.44e-2 (2.64e-2), but Toro 5 1.007 (0.924;
+// the coarse FVM 0.972: its right shock half a cell further ahead) and its balance through the
+// ends 7.6e-12 instead of round-off; configuration 3's diagonal asymmetry 7.8e-3 (4.2e-3); the
+// planar blast 0.059 (0.054; coarse FVM 0.073); the 1 kt quadrant (`blast compare
+// blast-1kt-quadrant`): 380 quick re-entries instead of 1,545, 12,992 particles laid instead of
+// 37,936 and 6,674 removed instead of 41,043, 50,876 at most (50,297), shock radius at 631 /
+// 1000 us -0.86 / -1.63 % (-0.38 / -1.11 %), peak density at 1 ms -12.7 % (-5.3 %). Thresholds
+// of 0.098 and 0.102 instead of the scene's 0.1, without the hold, give -0.65 / -1.39 %, -8.3 %
+// and -0.36 / -0.90 %, -14.4 %: the blast's figures move that much with any small change of the
+// coupling. Other fractions on the Sod case, before the hold was kept near the active cells
+// (which left 0.5's figures as they were): 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %,
+// 0.8 1.4 / 1.9 / 2.7 % (32 particles left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only
+// cells that were active, 1.6 / 2.2 / 3.0 %. Off by default: it trades Toro 5, configuration 3,
+// the planar blast and the blast's radius for the open end and LeBlanc.
+void HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) const {
+  if (!(params_.hold_fraction > 0.0) || region_.size() != region.size()) return;
+  const GridGeometry& g = fvm_.geometry();
+  hybrid::FlagCriteria lowered = criteria_;
+  for (double& threshold : lowered.threshold) threshold *= params_.hold_fraction;
+  const std::vector<std::int8_t> held = hybrid::coupling_regions(
+      hybrid::flag_cells(g, fvm_.primitives(), lowered), g.nx, g.ny, params_.active_width,
+      params_.boundary_width, params_.gap_fill, sides_);
+  // Only within twice the region's own reach (active_width + boundary_width) of an active cell:
+  // held cells far from every active one are frozen particles that nothing reads, and a weak
+  // wave whose gradients stay between the lowered and the real thresholds kept its whole band
+  // of boundary particles when its last active cell had gone (a pulse in the resume tests:
+  // 4,992 particles at the end instead of none). Within the reach alone (4 cells in the Sod
+  // case) the outflow end was 2.0 / 2.7 / 3.1 % off; from 6 cells on as below.
+  std::vector<std::uint8_t> active(region.size(), 0);
+  for (std::size_t c = 0; c < region.size(); ++c) active[c] = region[c] == kCellActive ? 1 : 0;
+  const std::vector<std::uint8_t> near_active = hybrid::dilate(
+      active, g.nx, g.ny, 2 * (params_.active_width + params_.boundary_width), sides_);
+  for (std::size_t c = 0; c < region.size(); ++c) {
+    if (region[c] == kCellFvm && region_[c] != kCellFvm && held[c] != kCellFvm && near_active[c]) {
+      region[c] = static_cast<std::int8_t>(CellRegion::sph_boundary);
+    }
+  }
 }
 
 // Whether the gas enters through open side `side` (Domain::boundary's order) at its interior

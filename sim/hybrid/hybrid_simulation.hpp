@@ -88,6 +88,7 @@ class HybridSimulation final : public Simulation {
   [[nodiscard]] std::vector<std::int8_t> current_regions() const;
   [[nodiscard]] bool streams_in(int i, int j, int side) const;
   void hold_inflow_sides(std::vector<std::int8_t>& region) const;
+  void hold_leaving_cells(std::vector<std::int8_t>& region) const;
   void update_particles(const std::vector<std::int8_t>& new_region);
   void lay_outflow_ring(const std::vector<std::int8_t>& new_region, sph::ParticleArrays& p);
   void sub_cycle(double dt);

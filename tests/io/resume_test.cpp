@@ -280,6 +280,13 @@ TEST_CASE("a hybrid run stopped and resumed ends bit-identical", "[io][hybrid]")
   SECTION("a pulse whose particles come and go, stopped at an output") {
     check_sph_resume<HybridSimulation>(hybrid_pulse_text(), "io-hybrid-pulse", true);
   }
+  SECTION(
+      "the pulse with cells held as they leave the region (hold_fraction), stopped between "
+      "outputs") {
+    // The hold reads the cell regions of the step before, which the state carries.
+    check_sph_resume<HybridSimulation>(hybrid_pulse_text() + "\n[hybrid]\nhold_fraction = 0.5\n",
+                                       "io-hybrid-pulse-hold", false);
+  }
 }
 
 TEST_CASE("restoring SPH from a state without particles or of another gamma is refused",

@@ -178,6 +178,10 @@ TEST_CASE("other cross-checks", "[scene][errors]") {
   // flattening_z1 is not given: the problem is located at the [fvm] header.
   CHECK_THAT(message, Contains(at(text, "[fvm]") +
                                "[fvm] flattening_z1 = 0.85 must be > flattening_z0 = 0.9"));
+  // A hold at the thresholds themselves (or above) would keep every cell that ever had particles.
+  text = k_minimal_scene + "[hybrid]\nhold_fraction = 1.0\n";
+  CHECK_THAT(error_of(text), StartsWith(at(text, "hold_fraction") +
+                                        "[hybrid] hold_fraction = 1 must be in [0, 1)"));
 }
 
 TEST_CASE("all problems are reported together, one per line", "[scene][errors]") {

@@ -284,7 +284,7 @@ void note(PostShock& worst, double rho, double p, double u) {
   worst.velocity = std::max(worst.velocity, std::abs(u / 0.92745 - 1.0));
 }
 
-/// The hybrid's run of sod_leaving(), shared by the two tests below (run once).
+/// What a hybrid run of sod_leaving() leaves at the outflow end.
 struct HybridOutlet {
   PostShock worst;                                         ///< in x > 0.9 at the end
   std::size_t peak_beyond = 0, last_beyond = 0, most = 0;  ///< particles beyond x = 0.9; in all
@@ -292,43 +292,49 @@ struct HybridOutlet {
   long reentries_seen = 0;  ///< the same, counted from the cell regions (RegionFlicker)
 };
 
-const HybridOutlet& hybrid_outlet() {
-  static const HybridOutlet result = [] {
-    const Scene s = sod_leaving(Method::hybrid);
-    HybridSimulation simulation(s);
-    std::vector<std::unique_ptr<Observer>> observers;
-    observers.push_back(std::make_unique<ParticleWatch>(0.9));
-    const auto& watch = static_cast<const ParticleWatch&>(*observers.back());
-    observers.push_back(std::make_unique<RegionFlicker>());
-    const auto& flicker = static_cast<const RegionFlicker&>(*observers.back());
-    const RunSummary summary = run_simulation(s, simulation, observers);
-    INFO(summary.outcome.failure);
-    REQUIRE(summary.outcome.completed);
-    require_physical(simulation);
-    HybridOutlet r;
-    const GridView grid = *simulation.grid();
-    const GridGeometry& g = *grid.geometry;
-    for (int j = 0; j < g.ny; ++j) {
-      for (int i = 0; i < g.nx; ++i) {
-        if (g.x_center(i) < 0.9) continue;
-        const std::size_t k = g.index(i, j);
-        const auto& u = *grid.conserved;
-        const Primitive q = simulation.gas().to_primitive(
-            {u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
-        note(r.worst, q.density, q.pressure, q.velocity_x);
-      }
+/// Sod out through x = 1 with the hybrid, [hybrid] hold_fraction as given.
+HybridOutlet run_hybrid_outlet(double hold_fraction) {
+  Scene s = sod_leaving(Method::hybrid);
+  s.hybrid.hold_fraction = hold_fraction;
+  HybridSimulation simulation(s);
+  std::vector<std::unique_ptr<Observer>> observers;
+  observers.push_back(std::make_unique<ParticleWatch>(0.9));
+  const auto& watch = static_cast<const ParticleWatch&>(*observers.back());
+  observers.push_back(std::make_unique<RegionFlicker>());
+  const auto& flicker = static_cast<const RegionFlicker&>(*observers.back());
+  const RunSummary summary = run_simulation(s, simulation, observers);
+  INFO(summary.outcome.failure);
+  REQUIRE(summary.outcome.completed);
+  require_physical(simulation);
+  HybridOutlet r;
+  const GridView grid = *simulation.grid();
+  const GridGeometry& g = *grid.geometry;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      if (g.x_center(i) < 0.9) continue;
+      const std::size_t k = g.index(i, j);
+      const auto& u = *grid.conserved;
+      const Primitive q = simulation.gas().to_primitive(
+          {u.density[k], u.momentum_x[k], u.momentum_y[k], u.energy[k]});
+      note(r.worst, q.density, q.pressure, q.velocity_x);
     }
-    r.peak_beyond = watch.peak_beyond_, r.last_beyond = watch.last_beyond_, r.most = watch.most_;
-    r.reentries = simulation.hybrid_counters().quick_reentries;
-    r.reentries_seen = flicker.reentries_;
-    std::cout << "hybrid Sod, shock out through x = 1: post-shock state in x > 0.9 within "
-              << r.worst.density << " (density), " << r.worst.pressure << " (pressure), "
-              << r.worst.velocity << " (velocity); particles beyond x = 0.9: " << r.peak_beyond
-              << " at most, " << r.last_beyond << " at the end (of " << r.most
-              << " at most in all); cells laid anew within " << kQuickReentrySteps
-              << " steps of leaving the SPH region: " << r.reentries << "\n";
-    return r;
-  }();
+  }
+  r.peak_beyond = watch.peak_beyond_, r.last_beyond = watch.last_beyond_, r.most = watch.most_;
+  r.reentries = simulation.hybrid_counters().quick_reentries;
+  r.reentries_seen = flicker.reentries_;
+  std::cout << "hybrid Sod (hold_fraction " << hold_fraction
+            << "), shock out through x = 1: post-shock state in x > 0.9 within " << r.worst.density
+            << " (density), " << r.worst.pressure << " (pressure), " << r.worst.velocity
+            << " (velocity); particles beyond x = 0.9: " << r.peak_beyond << " at most, "
+            << r.last_beyond << " at the end (of " << r.most
+            << " at most in all); cells laid anew within " << kQuickReentrySteps
+            << " steps of leaving the SPH region: " << r.reentries << "\n";
+  return r;
+}
+
+/// The run of the default coupling, shared by the tests below (run once).
+const HybridOutlet& hybrid_outlet() {
+  static const HybridOutlet result = run_hybrid_outlet(0.0);
   return result;
 }
 
@@ -376,10 +382,35 @@ TEST_CASE("hybrid: a shock's particle region leaves with it through an outflow e
 // t = 0.15 6.0e-3 for 3.3e-3 (its contact left to the FVM); the flags of active cells taken
 // from a 1-2-1 smoothing of their values, the tube's L1 0.020 for 0.016; the flags of active
 // cells from the mean of their particles' own gradients (and div v), 23 / 32 / 41 % (the region
-// stays at the end, where the particles' gradients feel the side).
+// stays at the end, where the particles' gradients feel the side). Also measured and not kept
+// (24 Dec 2026): cells that enter the region among active particles laid at those particles'
+// spacing instead of the lattice's (n x n sites, n = beta (m_lattice / m_neighbours)^1/2), 1.5 /
+// 1.0 / 2.9 %, but 16 particles stayed at the end (waves of 5-8 % in u remain inside); the same
+// for entering boundary cells too, 0.4 / 0.8 / 5.1 %, and the planar blast 0.112. What passes:
+// hold_fraction, the test after this one.
 TEST_CASE("hybrid: after a shock has left through an outflow end, the post-shock state is there",
           "[stability][hybrid][!mayfail]") {
   const HybridOutlet& r = hybrid_outlet();
+  CHECK(r.worst.density < 0.02);
+  CHECK(r.worst.pressure < 0.02);
+  CHECK(r.worst.velocity < 0.02);
+}
+
+// The same with [hybrid] hold_fraction = 0.5 (HybridSimulation::hold_leaving_cells, off by
+// default): a cell about to leave the SPH region stays a boundary cell, its particles kept,
+// while the regions of half the thresholds still hold it, so the flickering cells above are
+// not laid anew when they come back. Measured (24 Dec 2026): 0.85 / 1.15 / 1.90 % off the
+// post-shock state, 4 quick re-entries (176 without), 800 particles beyond x = 0.9 at most and
+// none at the end. What it costs elsewhere: the comment of HybridSimulation::hold_leaving_cells.
+TEST_CASE(
+    "hybrid with hold_fraction 0.5: a shock leaves through an outflow end, the post-shock "
+    "state is there",
+    "[stability][hybrid]") {
+  const HybridOutlet r = run_hybrid_outlet(0.5);
+  CHECK(r.peak_beyond > 0);
+  CHECK(r.last_beyond == 0);
+  CHECK(r.reentries == r.reentries_seen);
+  CHECK(10 * r.reentries < hybrid_outlet().reentries);
   CHECK(r.worst.density < 0.02);
   CHECK(r.worst.pressure < 0.02);
   CHECK(r.worst.velocity < 0.02);

@@ -259,7 +259,17 @@ TEST_CASE("the hybrid with kernel deposit weights on Toro's five Riemann problem
 // for 1.0), fed by the budget's correction of cells that had taken 14-17 % too much mass from
 // the boundary layer (HybridSimulation::match_fvm_budget). With the mass correction carrying
 // momentum and energy, the end cells hold 5.2e-3 of test 2's 2.64e-2, the centre
-// (|x - 0.5| < 0.1, near-vacuum) 4.8e-3, the rarefaction fans the rest.
+// (|x - 0.5| < 0.1, near-vacuum) 4.8e-3, the rarefaction fans the rest: the fans' cells scatter
+// by up to 30 % about the exact profile (0.149 for 0.207 at x = 0.27), the tent deposit of
+// particles that have spread to one column per cell or fewer. Laying such active cells anew
+// from the FVM state every step (an experiment, 24 Dec 2026, not kept: cells holding at most
+// beta^2 / 4 particles whose gas expands by more than 0.1 of max(|v|, c) per cell) gave test 2
+// 9.4e-3, better than the coarse FVM, tests 1 and 3-5 unchanged and LeBlanc 1.40e-2 for
+// 1.66e-2, but the planar blast 0.063 for 0.054 and the 1 kt quadrant's shock radius at 631 /
+// 1000 us -1.38 / -1.38 % for -0.38 / -1.11 % (its rarefied interior was laid anew too); the
+// result hangs on both cut-offs (expansion 0.03: test 1 1.03e-2; 0.3: test 2 1.71e-2; by the
+// particles' mean volume m / rho alone, 1.43e-2 to 2.34e-2 for cut-offs of 2.6 to 2.8 times
+// the lattice's).
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
