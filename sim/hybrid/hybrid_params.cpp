@@ -54,8 +54,8 @@ const SectionSpec& hybrid_section() {
                   "0: off; else cells leaving the SPH region stay boundary cells (particles kept, "
                   "frozen) while the regions of the thresholds x hold_fraction hold them: no "
                   "re-laying where flags flicker at the thresholds (a shock out through an "
-                  "open end and LeBlanc better; Toro 5, configuration 3, a planar blast and the "
-                  "1 kt blast's radius worse)",
+                  "open end and LeBlanc better; a planar blast off a wall and perhaps the 1 kt "
+                  "blast's radius worse)",
                   in_range({0.0, true}, {1.0, false}))},
       {}};
   return spec;

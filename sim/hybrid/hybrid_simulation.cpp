@@ -212,11 +212,16 @@ std::vector<std::int8_t> HybridSimulation::current_regions() const {
 // 1000 us -0.86 / -1.63 % (-0.38 / -1.11 %), peak density at 1 ms -12.7 % (-5.3 %). Thresholds
 // of 0.098 and 0.102 instead of the scene's 0.1, without the hold, give -0.65 / -1.39 %, -8.3 %
 // and -0.36 / -0.90 %, -14.4 %: the blast's figures move that much with any small change of the
-// coupling. Other fractions on the Sod case, before the hold was kept near the active cells
+// coupling. With the thresholds x 0.98 / 1 / 1.02 (in the tests' tubes and boxes too), hold
+// against off: planar blast 0.060 / 0.059 / 0.059 against 0.055 / 0.054 / 0.053 and LeBlanc
+// 9.1e-3 / 7.4e-3 / 8.0e-3 against 1.57e-2 / 1.66e-2 / 1.59e-2 (both beyond the scatter),
+// configuration 3 3.6e-3 / 7.8e-3 / 2.8e-3 against 8.8e-3 / 4.2e-3 / 4.1e-3 and Toro 5 0.86 /
+// 1.01 / 1.07 against 0.92 / 0.92 / 0.94 (within it, or nearly).
+// Other fractions on the Sod case, before the hold was kept near the active cells
 // (which left 0.5's figures as they were): 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %,
 // 0.8 1.4 / 1.9 / 2.7 % (32 particles left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only
-// cells that were active, 1.6 / 2.2 / 3.0 %. Off by default: it trades Toro 5, configuration 3,
-// the planar blast and the blast's radius for the open end and LeBlanc.
+// cells that were active, 1.6 / 2.2 / 3.0 %. Off by default: it trades the planar blast (10 %
+// in L1) and perhaps the blast's radius for the open end and LeBlanc (a factor 2 to 5).
 void HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) const {
   if (!(params_.hold_fraction > 0.0) || region_.size() != region.size()) return;
   const GridGeometry& g = fvm_.geometry();
