@@ -216,7 +216,11 @@ std::vector<std::int8_t> HybridSimulation::current_regions() const {
 // against off: planar blast 0.060 / 0.059 / 0.059 against 0.055 / 0.054 / 0.053 and LeBlanc
 // 9.1e-3 / 7.4e-3 / 8.0e-3 against 1.57e-2 / 1.66e-2 / 1.59e-2 (both beyond the scatter),
 // configuration 3 3.6e-3 / 7.8e-3 / 2.8e-3 against 8.8e-3 / 4.2e-3 / 4.1e-3 and Toro 5 0.86 /
-// 1.01 / 1.07 against 0.92 / 0.92 / 0.94 (within it, or nearly).
+// 1.01 / 1.07 against 0.92 / 0.92 / 0.94 (within it, or nearly). The planar blast's extra L1
+// sits in the two cells at its shock, which is 0.25 coarse cells behind the reference's with
+// the hold and 0.11 ahead without (2.96127 and 2.96489 for 2.96377); the 1 kt's radius at 1 ms
+// is 0.3 m, 0.4 coarse cells, smaller: the hold's blasts lag by a fraction of a cell, cause
+// not found.
 // Other fractions on the Sod case, before the hold was kept near the active cells
 // (which left 0.5's figures as they were): 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %,
 // 0.8 1.4 / 1.9 / 2.7 % (32 particles left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only
