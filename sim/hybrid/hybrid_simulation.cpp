@@ -181,12 +181,17 @@ const sph::ParticleArrays* HybridSimulation::particle_arrays() const {
   return sph_ ? &sph_->particles() : nullptr;
 }
 
-std::vector<std::int8_t> HybridSimulation::current_regions() const {
+// Steps 2-3 with the given flag criteria: the flagged cells of the FVM state grown into the
+// active and boundary rings.
+std::vector<std::int8_t> HybridSimulation::regions_for(const hybrid::FlagCriteria& criteria) const {
   const GridGeometry& g = fvm_.geometry();
-  std::vector<std::int8_t> region =
-      hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria_), g.nx, g.ny,
-                               params_.active_width, params_.boundary_width, params_.gap_fill,
-                               sides_);
+  return hybrid::coupling_regions(hybrid::flag_cells(g, fvm_.primitives(), criteria), g.nx, g.ny,
+                                  params_.active_width, params_.boundary_width, params_.gap_fill,
+                                  sides_);
+}
+
+std::vector<std::int8_t> HybridSimulation::current_regions() const {
+  std::vector<std::int8_t> region = regions_for(criteria_);
   hold_leaving_cells(region);
   hold_inflow_sides(region);
   return region;
@@ -231,9 +236,7 @@ void HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) cons
   const GridGeometry& g = fvm_.geometry();
   hybrid::FlagCriteria lowered = criteria_;
   for (double& threshold : lowered.threshold) threshold *= params_.hold_fraction;
-  const std::vector<std::int8_t> held = hybrid::coupling_regions(
-      hybrid::flag_cells(g, fvm_.primitives(), lowered), g.nx, g.ny, params_.active_width,
-      params_.boundary_width, params_.gap_fill, sides_);
+  const std::vector<std::int8_t> held = regions_for(lowered);
   // Only within twice the region's own reach (active_width + boundary_width) of an active cell:
   // held cells far from every active one are frozen particles that nothing reads, and a weak
   // wave whose gradients stay between the lowered and the real thresholds kept its whole band

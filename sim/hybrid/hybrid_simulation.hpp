@@ -85,6 +85,7 @@ class HybridSimulation final : public Simulation {
   [[nodiscard]] double particle_spacing() const { return spacing_; }
 
  private:
+  [[nodiscard]] std::vector<std::int8_t> regions_for(const hybrid::FlagCriteria& criteria) const;
   [[nodiscard]] std::vector<std::int8_t> current_regions() const;
   [[nodiscard]] bool streams_in(int i, int j, int side) const;
   void hold_inflow_sides(std::vector<std::int8_t>& region) const;
