@@ -4,7 +4,7 @@
 //   1. the FVM advances dt_F over the whole grid;
 //   2. cells whose gradients exceed the thresholds are flagged (flagging.hpp);
 //   3. flagged cells grown by active_width are SPH-active, the next boundary_width cells SPH
-//      boundary (coupling_regions.hpp);
+//      boundary (coupling_regions.hpp; with the holds, hybrid_regions.cpp);
 //   4. cells that just entered the SPH region get beta x beta particles on the lattice
 //      (injection_map.hpp); particles in FVM-only cells are removed; the others keep their
 //      places, active in active cells, boundary particles in boundary cells;

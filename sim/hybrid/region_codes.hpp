@@ -1,5 +1,5 @@
 // The particle and cell region tags as the int8 values the hybrid's arrays hold, shared by the
-// files of HybridSimulation (hybrid_simulation.cpp, hybrid_deposit.cpp).
+// files of HybridSimulation (hybrid_simulation.cpp, hybrid_deposit.cpp, hybrid_regions.cpp).
 #pragma once
 
 #include <cstdint>
