@@ -45,7 +45,7 @@ void HybridSimulation::deposit(const std::vector<std::int8_t>& region) {
   // 2026; tent in brackets): Toro 1-5 in particle_shock_tubes_test.cpp's kernel test; hybrid Sod
   // 3.34e-3 (3.28e-3), Sedov radius 0.3101 (0.3098), LeBlanc 0.0143 (0.0142), the outlet case
   // 4.1 / 5.6 / 6.7 % (3.9 / 5.5 / 5.2 %) with 24 quick re-entries (176), configuration 3's
-  // diagonal asymmetry 9.9e-3 (3.6e-3).
+  // diagonal asymmetry 9.9e-3 (3.6e-3); all without the hold of leaving cells (hold_fraction).
   hybrid::DepositKernel kernel;
   kernel.enabled = params_.deposit_weights == HybridDepositWeights::kernel;
   kernel.max_smoothing_length = params_.boundary_width * std::min(g.dx, g.dy) / 3.0;

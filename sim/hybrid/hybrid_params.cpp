@@ -50,12 +50,12 @@ const SectionSpec& hybrid_section() {
                     "integrated over the cell: no aliasing where particles are sparse; Toro 1-4 "
                     "better, 5 worse; with boundary_width 1 worse than the tent)",
                     {"tent", "kernel"}),
-       real_param("hold_fraction", "0", "-",
-                  "0: off; else cells leaving the SPH region stay boundary cells (particles kept, "
-                  "frozen) while the regions of the thresholds x hold_fraction hold them: no "
-                  "re-laying where flags flicker at the thresholds (a shock out through an "
-                  "open end and LeBlanc better; a planar blast off a wall and perhaps the 1 kt "
-                  "blast's radius worse)",
+       real_param("hold_fraction", "0.5", "-",
+                  "0: off; else cells leaving the SPH region in a gap of the active set stay "
+                  "boundary cells (particles kept, frozen) while the regions of the thresholds x "
+                  "hold_fraction hold them: no re-laying where flags flicker at the thresholds "
+                  "(a shock out through an open end and LeBlanc better; the 1 kt blast's radius "
+                  "0.3 % smaller, so the blast scenes set 0)",
                   in_range({0.0, true}, {1.0, false}))},
       {}};
   return spec;

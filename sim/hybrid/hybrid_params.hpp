@@ -48,12 +48,12 @@ struct HybridParams {
   int gap_fill = 4;        ///< gaps of up to 2 gap_fill cells between active cells are closed
   HybridDeposit deposit = HybridDeposit::conservative;
   HybridDepositWeights deposit_weights = HybridDepositWeights::tent;
-  /// 0: off. Else a cell about to leave the SPH region stays an SPH boundary cell (its
-  /// particles kept, frozen) while the regions computed with the thresholds scaled by this
-  /// fraction still hold it: a hysteresis against the flicker of cells whose flags sit at the
-  /// thresholds, each of which was laid anew on the lattice when it came back
+  /// 0: off. Else a cell about to leave the SPH region in a gap of the active set stays an SPH
+  /// boundary cell (its particles kept, frozen) while the regions computed with the thresholds
+  /// scaled by this fraction still hold it: a hysteresis against the flicker of cells whose
+  /// flags sit at the thresholds, each of which was laid anew on the lattice when it came back
   /// (HybridSimulation::hold_leaving_cells).
-  double hold_fraction = 0.0;
+  double hold_fraction = 0.5;
   friend bool operator==(const HybridParams&, const HybridParams&) = default;
 };
 

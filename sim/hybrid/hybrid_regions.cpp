@@ -22,68 +22,76 @@ std::vector<std::int8_t> HybridSimulation::regions_for(const hybrid::FlagCriteri
                                   sides_);
 }
 
-std::vector<std::int8_t> HybridSimulation::current_regions() const {
+std::vector<std::int8_t> HybridSimulation::current_regions(long* held) const {
   std::vector<std::int8_t> region = regions_for(criteria_);
-  hold_leaving_cells(region);
+  const long held_now = hold_leaving_cells(region);
+  if (held) *held = held_now;
   hold_inflow_sides(region);
   return region;
 }
 
 // [hybrid] hold_fraction: a cell that was in the SPH region and would leave it stays a boundary
 // cell while the regions of the lowered thresholds (flags at hold_fraction x the thresholds,
-// grown as the real ones) still hold it. Its particles stay, frozen and drifting with the FVM's
-// gas as every boundary particle, and become active again in place if the cell does. Without
-// it a cell whose flags sit at a threshold (the deposited cells' values fluctuate there) leaves
-// the region, loses its particles and is laid anew on the lattice a step or two later, next to
-// particles whose spacing the flow has changed, and every such junction sends out a disturbance.
-// It depends only on the saved cell regions and the FVM state, so restarts keep it.
-// Measured with 0.5 against off (24 Dec 2026): Sod's shock out through an open end
-// (particle_2d_test.cpp) leaves the post-shock state in x > 0.9 0.85 / 1.15 / 1.90 % off in
-// density / pressure / velocity instead of 3.9 / 5.5 / 5.2 %, with 4 quick re-entries instead
-// of 176; LeBlanc's L1 7.4e-3 (1.66e-2); Toro 2 2.44e-2 (2.64e-2), but Toro 5 1.007 (0.924;
-// the coarse FVM 0.972: its right shock half a cell further ahead) and its balance through the
-// ends 7.6e-12 instead of round-off; configuration 3's diagonal asymmetry 7.8e-3 (4.2e-3); the
-// planar blast 0.059 (0.054; coarse FVM 0.073); the 1 kt quadrant (`blast compare
-// blast-1kt-quadrant`): 380 quick re-entries instead of 1,545, 12,992 particles laid instead of
-// 37,936 and 6,674 removed instead of 41,043, 50,876 at most (50,297), shock radius at 631 /
-// 1000 us -0.86 / -1.63 % (-0.38 / -1.11 %), peak density at 1 ms -12.7 % (-5.3 %). Thresholds
-// of 0.098 and 0.102 instead of the scene's 0.1, without the hold, give -0.65 / -1.39 %, -8.3 %
-// and -0.36 / -0.90 %, -14.4 %: the blast's figures move that much with any small change of the
-// coupling. With the thresholds x 0.98 / 1 / 1.02 (in the tests' tubes and boxes too), hold
-// against off: planar blast 0.060 / 0.059 / 0.059 against 0.055 / 0.054 / 0.053 and LeBlanc
-// 9.1e-3 / 7.4e-3 / 8.0e-3 against 1.57e-2 / 1.66e-2 / 1.59e-2 (both beyond the scatter),
-// configuration 3 3.6e-3 / 7.8e-3 / 2.8e-3 against 8.8e-3 / 4.2e-3 / 4.1e-3 and Toro 5 0.86 /
-// 1.01 / 1.07 against 0.92 / 0.92 / 0.94 (within it, or nearly). The planar blast's extra L1
-// sits in the two cells at its shock, which is 0.25 coarse cells behind the reference's with
-// the hold and 0.11 ahead without (2.96127 and 2.96489 for 2.96377); the 1 kt's radius at 1 ms
-// is 0.3 m, 0.4 coarse cells, smaller: the hold's blasts lag by a fraction of a cell, cause
-// not found.
-// Other fractions on the Sod case, before the hold was kept near the active cells
-// (which left 0.5's figures as they were): 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %,
-// 0.8 1.4 / 1.9 / 2.7 % (32 particles left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only
-// cells that were active, 1.6 / 2.2 / 3.0 %. Off by default: it trades the planar blast (10 %
-// in L1) and perhaps the blast's radius for the open end and LeBlanc (a factor 2 to 5).
-void HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) const {
-  if (!(params_.hold_fraction > 0.0) || region_.size() != region.size()) return;
+// grown as the real ones) still hold it and it lies in a gap of the active set (below). Its
+// particles stay, frozen and drifting with the FVM's gas as every boundary particle, and become
+// active again in place if the cell does. Without it a cell whose flags sit at a threshold (the
+// deposited cells' values fluctuate there) leaves the region, loses its particles and is laid
+// anew on the lattice a step or two later, next to particles whose spacing the flow has
+// changed, and every such junction sends out a disturbance. It depends only on the saved cell
+// regions and the FVM state, so restarts keep it.
+//
+// Only in the gaps of the active set: the cells that the closing of the active cells by
+// 2 (active_width + boundary_width) cells adds (coupling_regions' gap fill with that width),
+// i.e. with active cells on both sides, not the cells a band leaves behind it. Held behind a
+// moving band, the held cells' particles drift into its trailing boundary ring, which then no
+// longer empties and is not laid anew from the FVM state, and the blasts' shocks fell behind:
+// the planar blast (planar_blast_test.cpp) 0.25 coarse cells behind the reference, L1 0.059
+// for 0.054 without the hold; dropping those particles where they left a held cell for a ring
+// cell gave 0.054 back but lost what the hold gains elsewhere (LeBlanc 1.67e-2, Toro 5 1.33).
+// Holding every leaving cell within 2 (active_width + boundary_width) cells of an active one
+// (the rule before this one; some such limit is needed, as a weak pulse whose gradients stay
+// between the lowered and the real thresholds otherwise keeps its whole band of frozen
+// particles after its last active cell has gone: 4,992 at the end of the resume tests' pulse
+// instead of none) gave the same open end, LeBlanc 7.4e-3 but Toro 5 1.007, configuration 3
+// 7.8e-3, the planar blast 0.059 and the 1 kt quadrant -0.86 / -1.63 %. A cell with active
+// cells within 16 cells on both sides along its row or column instead of the square closing:
+// the same in the tubes, but in the 1 kt quadrant 2,242 quick re-entries and 62,247 particles
+// at most.
+//
+// Measured with 0.5 (the default) against 0 (24 Dec 2026): Sod's shock out through an open end
+// (particle_2d_test.cpp) leaves the post-shock state in x > 0.9 0.85 / 1.14 / 1.90 % off in
+// density / pressure / velocity instead of 3.9 / 5.5 / 5.2 %, with 36 quick re-entries instead
+// of 176; LeBlanc's L1 1.39e-2 (1.66e-2); configuration 3's diagonal asymmetry 1.8e-3 (4.2e-3);
+// Toro 1-5 9.04e-3, 2.64e-2, 9.65e-2, 0.112, 0.924 (the same); the planar blast 0.0545
+// (0.0539; coarse FVM 0.073), its shock 0.20 coarse cells ahead of the reference's (0.11); the
+// 1 kt quadrant (`blast compare blast-1kt-quadrant` with `--set hybrid:hybrid.hold_fraction=0.5`):
+// 616 quick re-entries instead of 1,545, 17,472 particles laid instead of 37,936 and 11,362
+// removed instead of 41,043, 50,014 at most (50,297), shock radius at 631 / 1000 us -0.70 / -1.46 %
+// (-0.38 / -1.11 %), peak density -15.3 / -6.3 % (-16.75 / -5.3 %). Thresholds of 0.098 and 0.102
+// instead of the scene's 0.1, without the hold, give -0.65 / -1.39 % and -0.36 / -0.90 %: the
+// radius with the hold lies just beyond that scatter, so the blast scenes keep hold_fraction = 0
+// (their figures as measured before the hold). Other fractions on the Sod case, with the first
+// rule: 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %, 0.8 1.4 / 1.9 / 2.7 % (32 particles
+// left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only cells that were active, 1.6 / 2.2 / 3.0 %.
+long HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) const {
+  if (!(params_.hold_fraction > 0.0) || region_.size() != region.size()) return 0;
   const GridGeometry& g = fvm_.geometry();
   hybrid::FlagCriteria lowered = criteria_;
   for (double& threshold : lowered.threshold) threshold *= params_.hold_fraction;
   const std::vector<std::int8_t> held = regions_for(lowered);
-  // Only within twice the region's own reach (active_width + boundary_width) of an active cell:
-  // held cells far from every active one are frozen particles that nothing reads, and a weak
-  // wave whose gradients stay between the lowered and the real thresholds kept its whole band
-  // of boundary particles when its last active cell had gone (a pulse in the resume tests:
-  // 4,992 particles at the end instead of none). Within the reach alone (4 cells in the Sod
-  // case) the outflow end was 2.0 / 2.7 / 3.1 % off; from 6 cells on as below.
   std::vector<std::uint8_t> active(region.size(), 0);
   for (std::size_t c = 0; c < region.size(); ++c) active[c] = region[c] == kCellActive ? 1 : 0;
-  const std::vector<std::uint8_t> near_active = hybrid::dilate(
-      active, g.nx, g.ny, 2 * (params_.active_width + params_.boundary_width), sides_);
+  const int reach = 2 * (params_.active_width + params_.boundary_width);
+  const std::vector<std::uint8_t> in_gap =
+      hybrid::erode(hybrid::dilate(active, g.nx, g.ny, reach, sides_), g.nx, g.ny, reach, sides_);
+  long count = 0;
   for (std::size_t c = 0; c < region.size(); ++c) {
-    if (region[c] == kCellFvm && region_[c] != kCellFvm && held[c] != kCellFvm && near_active[c]) {
+    if (region[c] == kCellFvm && region_[c] != kCellFvm && held[c] != kCellFvm && in_gap[c]) {
       region[c] = static_cast<std::int8_t>(CellRegion::sph_boundary);
+      ++count;
     }
   }
+  return count;
 }
 
 // Whether the gas enters through open side `side` (Domain::boundary's order) at its interior

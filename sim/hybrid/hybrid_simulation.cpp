@@ -383,8 +383,10 @@ void HybridSimulation::advance(double dt) {
     fvm_.advance(dt);
     fvm_.update_primitives();
   });
+  long held = 0;
   const std::vector<std::int8_t> new_region =
-      step_times_.time("2-3 flags and regions", [&] { return current_regions(); });
+      step_times_.time("2-3 flags and regions", [&] { return current_regions(&held); });
+  counters_.held_cells += held;
   step_times_.time("4-5 injection, removal, FVM -> SPH (with a refresh of the particles)",
                    [&] { update_particles(new_region); });
   region_ = new_region;
@@ -477,7 +479,9 @@ std::vector<std::pair<std::string, double>> HybridSimulation::counters() const {
        static_cast<double>(counters_.unconverged_mixtures)},
       {"hybrid cells laid anew within " + std::to_string(kQuickReentrySteps) +
            " FVM steps of leaving the SPH region",
-       static_cast<double>(counters_.quick_reentries)}};
+       static_cast<double>(counters_.quick_reentries)},
+      {"hybrid cells held in the SPH region as they would have left it (summed over the steps)",
+       static_cast<double>(counters_.held_cells)}};
 }
 
 // A restart: the grid, its regions and the particles as saved. Everything the next step reads

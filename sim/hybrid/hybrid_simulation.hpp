@@ -51,6 +51,9 @@ struct HybridCounters {
   /// such cell is laid anew on the lattice next to particles that stayed, whose spacing the
   /// flow has changed (a disturbance; see update_particles()).
   long quick_reentries = 0;
+  /// Cells kept in the SPH region as boundary cells when they would have left it, summed over
+  /// the FVM steps ([hybrid] hold_fraction; HybridSimulation::hold_leaving_cells).
+  long held_cells = 0;
 };
 
 /// FVM steps within which a cell that left the SPH region and enters it again counts as a quick
@@ -86,10 +89,13 @@ class HybridSimulation final : public Simulation {
 
  private:
   [[nodiscard]] std::vector<std::int8_t> regions_for(const hybrid::FlagCriteria& criteria) const;
-  [[nodiscard]] std::vector<std::int8_t> current_regions() const;
+  /// The regions of the FVM state now, with the holds; `held` (if given) takes the number of
+  /// cells hold_leaving_cells kept.
+  [[nodiscard]] std::vector<std::int8_t> current_regions(long* held = nullptr) const;
   [[nodiscard]] bool streams_in(int i, int j, int side) const;
   void hold_inflow_sides(std::vector<std::int8_t>& region) const;
-  void hold_leaving_cells(std::vector<std::int8_t>& region) const;
+  /// Returns the number of cells it kept in the SPH region.
+  long hold_leaving_cells(std::vector<std::int8_t>& region) const;
   void update_particles(const std::vector<std::int8_t>& new_region);
   void lay_outflow_ring(const std::vector<std::int8_t>& new_region, sph::ParticleArrays& p);
   void sub_cycle(double dt);

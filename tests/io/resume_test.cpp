@@ -41,6 +41,24 @@ class StopAfterStep final : public Observer {
   long n_;
 };
 
+/// The hybrid's count of held cells (HybridCounters::held_cells) when the run reaches `time`, and
+/// at the end.
+class HeldCells final : public Observer {
+ public:
+  explicit HeldCells(double time) : time_(time) {}
+  std::string name() const override { return "held cells"; }
+  void on_step(const RunView& view) override {
+    const auto& hybrid = dynamic_cast<const HybridSimulation&>(view.simulation);
+    const long held = hybrid.hybrid_counters().held_cells;
+    if (view.time <= time_) at_time_ = held;
+    at_end_ = held;
+  }
+  long at_time_ = 0, at_end_ = 0;
+
+ private:
+  double time_;
+};
+
 /// Runs the scene from its newest state in `dir` to the end.
 template <class Method = FvmSimulation>
 RunSummary resume(const Scene& scene, const fs::path& dir) {
@@ -227,6 +245,20 @@ std::string hybrid_pulse_text() {
   return hybrid_circle_text("io-hybrid-pulse", "1.0", "0.3", "1.3", "0.6", "[0.15, 0.3, 0.45]");
 }
 
+/// Sod's tube under the hybrid (tests/stability/particle_2d_test.cpp's outflow case, 50 x 4
+/// cells): behind and ahead of its contact cells leave the SPH region in gaps of the band and
+/// are held (hold_fraction).
+std::string hybrid_sod_text(const std::string& end, const std::string& times) {
+  return "[scene]\nname = \"io-hybrid-sod\"\nmethod = \"hybrid\"\n\n"
+         "[domain]\nx = [0.0, 1.0]\ny = [0.0, 0.08]\ncell_size = 0.02\nboundary = \"outflow\"\n"
+         "boundary_y_low = \"periodic\"\nboundary_y_high = \"periodic\"\n\n"
+         "[ambient]\ndensity = 1.0\npressure = 1.0\n\n"
+         "[[region]]\nshape = \"half-plane\"\npoint = [0.3, 0.0]\nnormal = [1.0, 0.0]\n"
+         "density = 0.125\npressure = 0.1\n\n[hybrid]\nbeta = 4\n\n[time]\nend = " +
+         end + "\n\n[output]\ntimes = " + times + "\nprogress = false\n\n" +
+         "[probes]\nenabled = false\n\n[states]\nenabled = true\n";
+}
+
 /// Runs the SPH (or hybrid) scene uninterrupted, then stopped (at its second output, or after
 /// step 5) and resumed, and requires the two series of states to be bit-identical.
 template <class Method = SphSimulation>
@@ -280,12 +312,26 @@ TEST_CASE("a hybrid run stopped and resumed ends bit-identical", "[io][hybrid]")
   SECTION("a pulse whose particles come and go, stopped at an output") {
     check_sph_resume<HybridSimulation>(hybrid_pulse_text(), "io-hybrid-pulse", true);
   }
+  SECTION("Sod's tube with cells held as they would leave the region, stopped at an output") {
+    // The hold (hold_fraction, the default) reads the cell regions of the step before, which
+    // the state carries. It holds cells after the stop (t = 0.3) as well as before it
+    // (measured: 84 cell-steps to t = 0.3, 276 to the end).
+    const std::string text = hybrid_sod_text("0.4", "[0.25, 0.3, 0.35]");
+    const Scene scene = parse_scene(text, "io-hybrid-sod.toml");
+    HybridSimulation simulation(scene);
+    std::vector<std::unique_ptr<Observer>> observers;
+    observers.push_back(std::make_unique<HeldCells>(0.3));
+    const auto& held = static_cast<const HeldCells&>(*observers.back());
+    REQUIRE(run_simulation(scene, simulation, observers).outcome.completed);
+    CHECK(held.at_time_ > 0);
+    CHECK(held.at_end_ > held.at_time_);
+    check_sph_resume<HybridSimulation>(text, "io-hybrid-sod", true);
+  }
   SECTION(
-      "the pulse with cells held as they leave the region (hold_fraction), stopped between "
+      "the pulse without the hold (hold_fraction 0, as the blast scenes), stopped between "
       "outputs") {
-    // The hold reads the cell regions of the step before, which the state carries.
-    check_sph_resume<HybridSimulation>(hybrid_pulse_text() + "\n[hybrid]\nhold_fraction = 0.5\n",
-                                       "io-hybrid-pulse-hold", false);
+    check_sph_resume<HybridSimulation>(hybrid_pulse_text() + "\n[hybrid]\nhold_fraction = 0\n",
+                                       "io-hybrid-pulse-unheld", false);
   }
 }
 

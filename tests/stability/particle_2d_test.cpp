@@ -179,6 +179,8 @@ TEST_CASE("Liska-Wendroff configuration 3 with the hybrid", "[stability][hybrid]
   // Measured: 61 steps, 9,816 particles at most, physical throughout; the cells' diagonal
   // asymmetry is 2.5 % of the density with two OpenMP threads, 8.0 % with one (the FVM alone:
   // 0), printed, not checked: the particle lattice and the SPH sums are not mirror-symmetric.
+  // On 24 Dec 2026: 18,841 particles at most, asymmetry 1.8e-3 with the hold of leaving cells
+  // (hold_fraction 0.5, the default), 4.2e-3 without.
   Scene s;
   s.name = "riemann2d-3";
   s.method = Method::hybrid;
@@ -334,17 +336,23 @@ HybridOutlet run_hybrid_outlet(double hold_fraction) {
 
 /// The run of the default coupling, shared by the tests below (run once).
 const HybridOutlet& hybrid_outlet() {
+  static const HybridOutlet result = run_hybrid_outlet(HybridParams{}.hold_fraction);
+  return result;
+}
+
+/// The same without the hold of leaving cells (hold_fraction 0, as the blast scenes run).
+const HybridOutlet& unheld_outlet() {
   static const HybridOutlet result = run_hybrid_outlet(0.0);
   return result;
 }
 
 }  // namespace
 
-// The particle region comes with the shock (784 particles beyond x = 0.9 at most) and goes with
+// The particle region comes with the shock (800 particles beyond x = 0.9 at most) and goes with
 // it (none at the end). Before the boundary ring went on beyond open sides
 // (HybridSimulation::lay_outflow_ring) the particles at the end had half a kernel of
 // neighbours and 592 of them stayed. The hybrid's count of quick re-entries into the SPH region
-// is checked against one made from the cell regions after every step (measured: 176).
+// is checked against one made from the cell regions after every step (measured: 36).
 TEST_CASE("hybrid: a shock's particle region leaves with it through an outflow end",
           "[stability][hybrid]") {
   const HybridOutlet& r = hybrid_outlet();
@@ -353,67 +361,64 @@ TEST_CASE("hybrid: a shock's particle region leaves with it through an outflow e
   CHECK(r.reentries == r.reentries_seen);
 }
 
-// Fails, by less: measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9:
-// density 3.9 %, pressure 5.5 % and velocity 5.2 % off the post-shock state (2 % asked; 4.2,
+// Measured at t = 0.5 (200 particles along, coarse cells of 0.02), in x > 0.9: density 0.85 %,
+// pressure 1.14 % and velocity 1.90 % off the post-shock state (24 Dec 2026). This test was
+// written failing and was [!mayfail] until the hold of leaving cells (hold_fraction,
+// HybridSimulation::hold_leaving_cells) became the default: without it 3.9 / 5.5 / 5.2 % (4.2,
 // 2.9 and 2.9 % before the conservative deposit's mass correction carried the energy of the
 // gas it moves, HybridSimulation::match_fvm_budget, which moves the contact's pressure; with
 // the boundary ring laid anew every step, before the particles kept their places, 2.7, 4.0 and
 // 3.9 %; 2.5, 3.4 and 4.5 % before the inflow end x = 0, where the rarefaction left, was held
 // off the active particles, HybridSimulation::hold_inflow_sides; 38 %, 50 % and 71 % before the
-// boundary ring went on beyond open sides). [!mayfail] until the post-shock state is within 2 %.
+// boundary ring went on beyond open sides).
 // The disturbances are not made at the end: they start where cells leave the SPH region and
 // enter it again a step or two later (the flags of the deposited cells, at the threshold of
 // 0.05, flicker there), each time laid anew on the lattice next to particles that stayed, whose
 // spacing the flow has changed. Traced 24 Dec 2026 (cells of 0.02, their particles counted
-// each step): behind the contact, cells at x = 0.43-0.47 left at t = 0.268, came back at 0.275,
-// left at 0.283 and came back at 0.297 with 4 columns of particles against the 1-2 of the
-// rarefied gas around them, and at t = 0.3 the particles there moved at 1.18-1.56 and 0.52 for
-// 0.927; ahead of the contact, cells at x = 0.81-0.85 left at t = 0.384 and came back at 0.392
-// with 4 columns against the 8-9 of the shocked gas, and the particles there moved at
-// 0.55-1.27. These waves run out through x > 0.9. Measured and not kept (x > 0.9 at t = 0.5,
-// density / pressure / velocity): a hysteresis that flags active cells down to 0.8 of the
-// threshold, 0.7 / 1.0 / 4.3 % (0.7: the region stays at the end, 24 / 33 / 43 %), but Toro 5
-// 1.03 and configuration 3's diagonal asymmetry 6x; cells kept as boundary cells for 8 steps
-// after they stop being active, 0.55 / 0.73 / 1.27 % (4 steps: 1.6 / 2.2 / 3.0 %, 12: 0.9 /
-// 1.1 / 1.9 %), LeBlanc 0.0092 for 0.0142, but the planar blast 0.063 for 0.053 and the 1 kt
+// each step, without the hold): behind the contact, cells at x = 0.43-0.47 left at t = 0.268,
+// came back at 0.275, left at 0.283 and came back at 0.297 with 4 columns of particles against
+// the 1-2 of the rarefied gas around them, and at t = 0.3 the particles there moved at
+// 1.18-1.56 and 0.52 for 0.927; ahead of the contact, cells at x = 0.81-0.85 left at t = 0.384
+// and came back at 0.392 with 4 columns against the 8-9 of the shocked gas, and the particles
+// there moved at 0.55-1.27. These waves run out through x > 0.9. Measured and not kept (x > 0.9
+// at t = 0.5, density / pressure / velocity): a hysteresis that flags active cells down to 0.8
+// of the threshold, 0.7 / 1.0 / 4.3 % (0.7: the region stays at the end, 24 / 33 / 43 %), but
+// Toro 5 1.03 and configuration 3's diagonal asymmetry 6x; cells kept as boundary cells for 8
+// steps after they stop being active, 0.55 / 0.73 / 1.27 % (4 steps: 1.6 / 2.2 / 3.0 %, 12: 0.9
+// / 1.1 / 1.9 %), LeBlanc 0.0092 for 0.0142, but the planar blast 0.063 for 0.053 and the 1 kt
 // quadrant 22 % slower, its shock radius at 631 us -1.06 % for -0.38 %; the particles of cells
 // that leave kept for 2-8 steps and laid again where the cell comes back, u 4.6 % off and the
 // tube's L1 0.022-0.027 for 0.016; thresholds of 0.1, 0.9 / 1.5 / 3.7 %, but hybrid Sod at
 // t = 0.15 6.0e-3 for 3.3e-3 (its contact left to the FVM); the flags of active cells taken
 // from a 1-2-1 smoothing of their values, the tube's L1 0.020 for 0.016; the flags of active
 // cells from the mean of their particles' own gradients (and div v), 23 / 32 / 41 % (the region
-// stays at the end, where the particles' gradients feel the side). Also measured and not kept
-// (24 Dec 2026): cells that enter the region among active particles laid at those particles'
-// spacing instead of the lattice's (n x n sites, n = beta (m_lattice / m_neighbours)^1/2), 1.5 /
-// 1.0 / 2.9 %, but 16 particles stayed at the end (waves of 5-8 % in u remain inside); the same
-// for entering boundary cells too, 0.4 / 0.8 / 5.1 %, and the planar blast 0.112. What passes:
-// hold_fraction, the test after this one.
+// stays at the end, where the particles' gradients feel the side); cells that enter the region
+// among active particles laid at those particles' spacing instead of the lattice's (n x n
+// sites, n = beta (m_lattice / m_neighbours)^1/2), 1.5 / 1.0 / 2.9 %, but 16 particles stayed
+// at the end (waves of 5-8 % in u remain inside); the same for entering boundary cells too,
+// 0.4 / 0.8 / 5.1 %, and the planar blast 0.112.
 TEST_CASE("hybrid: after a shock has left through an outflow end, the post-shock state is there",
-          "[stability][hybrid][!mayfail]") {
+          "[stability][hybrid]") {
   const HybridOutlet& r = hybrid_outlet();
   CHECK(r.worst.density < 0.02);
   CHECK(r.worst.pressure < 0.02);
   CHECK(r.worst.velocity < 0.02);
 }
 
-// The same with [hybrid] hold_fraction = 0.5 (HybridSimulation::hold_leaving_cells, off by
-// default): a cell about to leave the SPH region stays a boundary cell, its particles kept,
-// while the regions of half the thresholds still hold it, so the flickering cells above are
-// not laid anew when they come back. Measured (24 Dec 2026): 0.85 / 1.15 / 1.90 % off the
-// post-shock state, 4 quick re-entries (176 without), 800 particles beyond x = 0.9 at most and
-// none at the end. What it costs elsewhere: the comment of HybridSimulation::hold_leaving_cells.
+// Without the hold (hold_fraction 0, the blast scenes' setting): the region still leaves with
+// the shock (784 particles beyond x = 0.9 at most, none at the end), but the flickering cells
+// of the test above are laid anew each time they come back: 176 quick re-entries against the
+// default's 36, and the post-shock state in x > 0.9 3.9 / 5.5 / 5.2 % off (not asserted here;
+// the blast scenes go without the hold for their shock radius, hold_leaving_cells' comment).
 TEST_CASE(
-    "hybrid with hold_fraction 0.5: a shock leaves through an outflow end, the post-shock "
-    "state is there",
+    "hybrid without the hold of leaving cells: a shock's region leaves through an outflow end, "
+    "with more cells laid anew",
     "[stability][hybrid]") {
-  const HybridOutlet r = run_hybrid_outlet(0.5);
+  const HybridOutlet& r = unheld_outlet();
   CHECK(r.peak_beyond > 0);
   CHECK(r.last_beyond == 0);
   CHECK(r.reentries == r.reentries_seen);
-  CHECK(10 * r.reentries < hybrid_outlet().reentries);
-  CHECK(r.worst.density < 0.02);
-  CHECK(r.worst.pressure < 0.02);
-  CHECK(r.worst.velocity < 0.02);
+  CHECK(2 * hybrid_outlet().reentries < r.reentries);
 }
 
 // Measured at t = 0.5 (0.1 after the shock reached x = 1), in 0.9 < x < 1, with the

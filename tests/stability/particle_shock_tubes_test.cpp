@@ -351,7 +351,9 @@ TEST_CASE("SPH on LeBlanc's shock tube", "[stability][sph]") {
 // 2.51e-2 (SPH alone 1.05e-2), mass, momentum and energy through the ends to 1e-14 (the
 // conservative coupling). It used to stop non-physical after step 77 (t = 2.03: a cell at
 // x = 4.02 with pressure -3.1e-6), when the SPH region broke into patches along the tube with
-// frozen rings between them (the gap fill did not work across the periodic sides).
+// frozen rings between them (the gap fill did not work across the periodic sides). On 24 Dec
+// 2026: L1 1.39e-2 with the hold of leaving cells (hold_fraction 0.5, the default), 1.66e-2
+// without.
 TEST_CASE("the hybrid on LeBlanc's shock tube", "[stability][hybrid]") {
   const TubeResult r = run_tube(k_leblanc, Method::hybrid, true);
   CHECK(r.l1 < 3.5e-2);

@@ -50,12 +50,14 @@ Scene planar_blast(Method method, double cell_size) {
   s.regions.push_back(charge);
   s.fvm.limiter = SlopeLimiter::mc_fourth_order;
   // The blast scenes' coupling (scenes/blast-1kt-hybrid.toml): normalised thresholds 0.1, three
-  // active cells, one boundary cell, only compressing cells flagged.
+  // active cells, one boundary cell, only compressing cells flagged, no hold of leaving cells
+  // (with the default hold_fraction of 0.5: L1 0.0545, the shock at 2.96575).
   s.hybrid.beta = 4;
   s.hybrid.density_threshold = s.hybrid.velocity_threshold = s.hybrid.pressure_threshold = 0.1;
   s.hybrid.active_width = 3;
   s.hybrid.boundary_width = 1;
   s.hybrid.flag_expanding = false;
+  s.hybrid.hold_fraction = 0.0;
   s.time.end_time = kEndTime;
   return s;
 }
