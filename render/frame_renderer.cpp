@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <stdexcept>
 
 #include "render/field_values.hpp"
@@ -17,17 +16,12 @@
 #include "render/frame_layout.hpp"
 #include "render/region_colours.hpp"
 #include "render/ticks.hpp"
+#include "run/process_cpu_time.hpp"
 
 namespace blast::render {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 /// Wall and process CPU time of one phase.
 class PhaseTimer {

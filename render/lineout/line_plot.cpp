@@ -47,9 +47,12 @@ Range value_range(const PlotRequest& r) {
   return {range.low - pad, range.high + pad};
 }
 
-}  // namespace
-
-Image draw_line_plot(const PlotRequest& r, const Font& font) {
+/// The plot with its legend at `outside` (LegendCorner::beside or below), or, for any other
+/// value, inside the plot in r.legend's corner (the emptiest for `best`); `corner_inside` (if
+/// given) takes the corner chosen inside and `legend_covers_ink` whether the legend's box there
+/// covers any drawn point or line sample.
+Image render_plot(const PlotRequest& r, const Font& font, LegendCorner outside,
+                  LegendCorner* corner_inside, bool* legend_covers_ink) {
   Image image(r.width, r.height, k_paper);
   // 1.
   const Range y_range = value_range(r);
@@ -67,10 +70,26 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
   for (const Tick& t : y_ticks) y_label_width = std::max(y_label_width, text_width(font, t.label));
   const int pad = std::max(4, font.pixel_size() / 2);
   const int tick = std::max(4, font.pixel_size() / 3);
+  // The legend's size: a line sample and the label of each labelled series.
+  std::vector<const PlotSeries*> shown;
+  int widest = 0;
+  for (const auto& s : r.series) {
+    if (s.label.empty()) continue;
+    shown.push_back(&s);
+    widest = std::max(widest, text_width(font, s.label));
+  }
+  const int sample = 2 * font.pixel_size();
+  const int row = font.line_height() + 2;
+  const int legend_width = pad + sample + pad + widest + pad;
+  const int legend_height = pad + static_cast<int>(shown.size()) * row;
+  const bool beside = outside == LegendCorner::beside && !shown.empty();
+  const bool below = outside == LegendCorner::below && !shown.empty();
   const int left = pad + font.line_height() + pad + y_label_width + tick + 3;
-  const int right = pad + text_width(font, x_ticks.empty() ? "" : x_ticks.back().label) / 2 + pad;
+  const int right = pad + text_width(font, x_ticks.empty() ? "" : x_ticks.back().label) / 2 + pad +
+                    (beside ? legend_width + pad : 0);
   const int top = pad + font.line_height() + pad;
-  const int bottom = tick + 3 + font.line_height() + pad + font.line_height() + pad;
+  const int bottom = tick + 3 + font.line_height() + pad + font.line_height() + pad +
+                     (below ? legend_height + pad : 0);
   const PixelRect plot{left, top, std::max(1, r.width - left - right),
                        std::max(1, r.height - top - bottom)};
   auto px = [&](double x) {
@@ -160,19 +179,9 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
   draw_text(image, font, fit_text(font, r.title, r.width - plot.x - pad), plot.x,
             pad + font.ascender(), k_ink);
 
-  // Legend, in a corner inside the plot.
-  std::vector<const PlotSeries*> shown;
-  int widest = 0;
-  for (const auto& s : r.series) {
-    if (s.label.empty()) continue;
-    shown.push_back(&s);
-    widest = std::max(widest, text_width(font, s.label));
-  }
+  // Legend, in a corner inside the plot, or beside or below it.
   if (!shown.empty()) {
-    const int sample = 2 * font.pixel_size();
-    const int row = font.line_height() + 2;
-    const int width = pad + sample + pad + widest + pad;
-    const int height = pad + static_cast<int>(shown.size()) * row;
+    const int width = legend_width, height = legend_height;
     auto corner_box = [&](LegendCorner corner) {
       const bool right_side =
           corner == LegendCorner::top_right || corner == LegendCorner::bottom_right;
@@ -181,21 +190,29 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
                        top_side ? plot.y + pad : plot.y + plot.height - height - pad, width,
                        height};
     };
+    auto ink_under = [&](const PixelRect& b) {
+      return static_cast<std::size_t>(
+          std::count_if(drawn.begin(), drawn.end(), [&](const Point& q) {
+            return q.x >= b.x - pad && q.x <= b.x + b.width + pad && q.y >= b.y - pad &&
+                   q.y <= b.y + b.height + pad;
+          }));
+    };
     LegendCorner corner = r.legend;
+    std::size_t fewest = drawn.size() + 1;
     if (corner == LegendCorner::best) {
-      std::size_t fewest = drawn.size() + 1;
       for (LegendCorner c : {LegendCorner::top_right, LegendCorner::top_left,
                              LegendCorner::bottom_left, LegendCorner::bottom_right}) {
-        const PixelRect b = corner_box(c);
-        const auto covered = static_cast<std::size_t>(
-            std::count_if(drawn.begin(), drawn.end(), [&](const Point& q) {
-              return q.x >= b.x - pad && q.x <= b.x + b.width + pad && q.y >= b.y - pad &&
-                     q.y <= b.y + b.height + pad;
-            }));
+        const std::size_t covered = ink_under(corner_box(c));
         if (covered < fewest) fewest = covered, corner = c;
       }
+    } else if (corner != LegendCorner::beside && corner != LegendCorner::below) {
+      fewest = ink_under(corner_box(corner));
     }
-    const PixelRect box = corner_box(corner);
+    if (corner_inside) *corner_inside = corner;
+    if (legend_covers_ink) *legend_covers_ink = fewest > 0;
+    const PixelRect box = beside  ? PixelRect{r.width - width - pad, plot.y, width, height}
+                          : below ? PixelRect{plot.x, r.height - height - pad, width, height}
+                                  : corner_box(corner);
     image.fill(box, k_paper);
     image.fill({box.x, box.y, box.width, 1}, k_grid);
     image.fill({box.x, box.y + box.height, box.width, 1}, k_grid);
@@ -216,6 +233,31 @@ Image draw_line_plot(const PlotRequest& r, const Font& font) {
     }
   }
   return image;
+}
+
+}  // namespace
+
+// With LegendCorner::best and every corner over some of the data (a marker hidden under the
+// legend in a study's error-against-time plot), the plot is drawn again with the legend beside
+// it (narrower) or, if the legend is wider than a quarter of the image (long labels, which
+// left a plot of half the width), below it (shorter).
+Image draw_line_plot(const PlotRequest& r, const Font& font, LegendCorner* placed) {
+  LegendCorner where = r.legend;
+  if (where != LegendCorner::beside && where != LegendCorner::below) {
+    bool covers = false;
+    Image inside = render_plot(r, font, LegendCorner::best, &where, &covers);
+    if (!covers || r.legend != LegendCorner::best) {
+      if (placed) *placed = where;
+      return inside;
+    }
+    const int pad = std::max(4, font.pixel_size() / 2);
+    int widest = 0;
+    for (const auto& s : r.series) widest = std::max(widest, text_width(font, s.label));
+    const int legend_width = pad + 2 * font.pixel_size() + pad + widest + pad;
+    where = 4 * legend_width <= r.width ? LegendCorner::beside : LegendCorner::below;
+  }
+  if (placed) *placed = where;
+  return render_plot(r, font, where, nullptr, nullptr);
 }
 
 }  // namespace blast::render

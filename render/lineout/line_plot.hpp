@@ -23,9 +23,11 @@ struct PlotSeries {
   std::vector<double> x, y;  ///< vertical marks use x only
 };
 
-/// A corner inside the plot for the legend; `best` takes the corner whose box covers the fewest
-/// drawn points and line samples (ties in the order listed).
-enum class LegendCorner { top_right, top_left, bottom_left, bottom_right, best };
+/// Where the legend goes: a corner inside the plot, or beside it on the right (the plot
+/// narrower) or below it (the plot shorter). `best` takes the corner whose box covers the fewest
+/// drawn points and line samples (ties in the order listed), or, if each covers some, `beside`
+/// for a legend up to a quarter of the image wide and `below` for a wider one.
+enum class LegendCorner { top_right, top_left, bottom_left, bottom_right, best, beside, below };
 
 struct PlotRequest {
   int width = 800, height = 500;
@@ -34,11 +36,13 @@ struct PlotRequest {
   bool log_x = false;  ///< logarithmic x axis (0 < x_min < x_max); points with x <= 0 are gaps
   double x_min = 0.0, x_max = 1.0;
   std::vector<PlotSeries> series;
-  /// Where the legend goes, inside the plot; by default the corner the data leave emptiest.
+  /// Where the legend goes; by default the corner the data leave empty, else outside the plot.
   LegendCorner legend = LegendCorner::best;
 };
 
 /// The plot; `font` for labels (a font of about height / 30 pixels reads well).
-[[nodiscard]] Image draw_line_plot(const PlotRequest& request, const Font& font);
+/// `placed` (if given) takes where the legend went (never `best`).
+[[nodiscard]] Image draw_line_plot(const PlotRequest& request, const Font& font,
+                                   LegendCorner* placed = nullptr);
 
 }  // namespace blast::render

@@ -8,6 +8,7 @@ blast_add_test(test_render render
   splat_test.cpp
   frame_test.cpp
   lineout_test.cpp
+  line_plot_test.cpp
   render_observer_test.cpp
   render_params_test.cpp
   animate_test.cpp)

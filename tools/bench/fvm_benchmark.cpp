@@ -21,7 +21,7 @@
 
 #include "fvm/ctu_solver.hpp"
 #include "fvm/initial_conditions.hpp"
-#include "process_cpu_time.hpp"
+#include "run/process_cpu_time.hpp"
 #include "scene/scene.hpp"
 
 namespace {
@@ -71,10 +71,10 @@ void BM_CtuAdvance(benchmark::State& state) {
     state.PauseTiming();
     solver.conserved() = start;
     state.ResumeTiming();
-    const double cpu_before = bench::process_cpu_seconds();
+    const double cpu_before = process_cpu_seconds();
     solver.advance(dt);
     benchmark::ClobberMemory();
-    cpu_seconds += bench::process_cpu_seconds() - cpu_before;
+    cpu_seconds += process_cpu_seconds() - cpu_before;
   }
   const double zones = static_cast<double>(solver.geometry().nx) * solver.geometry().ny;
   state.counters["zone_updates_per_s"] = benchmark::Counter(

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <random>
 
-#include "process_cpu_time.hpp"
+#include "run/process_cpu_time.hpp"
 #include "run/simulation.hpp"
 #include "sph/gsph_solver.hpp"
 #include "sph/lattice.hpp"
@@ -56,9 +56,9 @@ void step(benchmark::State& state, RiemannSolverKind riemann) {
   const sph::StageTimes before = solver.stage_times();
   const long steps_before = solver.counters().steps;
   const long pairs_before = solver.counters().pairs;
-  const double cpu_start = bench::process_cpu_seconds();
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) solver.advance(dt);
-  const double cpu = bench::process_cpu_seconds() - cpu_start;
+  const double cpu = process_cpu_seconds() - cpu_start;
   const sph::StageTimes& t = solver.stage_times();
   const double total = t.total() - before.total();
   const double n = static_cast<double>(side) * side;

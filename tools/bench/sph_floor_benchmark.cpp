@@ -20,7 +20,7 @@
 #include <random>
 #include <vector>
 
-#include "process_cpu_time.hpp"
+#include "run/process_cpu_time.hpp"
 #include "sph/kernels.hpp"
 #include "sph/pair_riemann.hpp"
 
@@ -50,7 +50,7 @@ void kernel_sum_floor(benchmark::State& state) {
   const double* cy = y.data();
   constexpr double inv_h = 1.0;
   long evaluations = 0;
-  const double start = bench::process_cpu_seconds();
+  const double start = process_cpu_seconds();
   for (auto _ : state) {
     double total = 0.0;
     for (int centre = 0; centre < 64; ++centre) {
@@ -66,7 +66,7 @@ void kernel_sum_floor(benchmark::State& state) {
     benchmark::DoNotOptimize(total);
     evaluations += 64L * kCandidates;
   }
-  kernel_rate = static_cast<double>(evaluations) / (bench::process_cpu_seconds() - start);
+  kernel_rate = static_cast<double>(evaluations) / (process_cpu_seconds() - start);
   state.counters["evaluations_per_cpu_s"] = kernel_rate;
 }
 
@@ -88,13 +88,13 @@ void pair_riemann_floor(benchmark::State& state) {
     problems.u_r[k] = 0.05 * c * u(rng);
   }
   long solved = 0;
-  const double start = bench::process_cpu_seconds();
+  const double start = process_cpu_seconds();
   for (auto _ : state) {
     batch.solve(gas);
     benchmark::DoNotOptimize(batch.star(kProblems - 1).pressure);
     solved += static_cast<long>(kProblems);
   }
-  const double riemann_rate = static_cast<double>(solved) / (bench::process_cpu_seconds() - start);
+  const double riemann_rate = static_cast<double>(solved) / (process_cpu_seconds() - start);
   state.counters["problems_per_cpu_s"] = riemann_rate;
   if (kernel_rate > 0.0) {  // not when a filter left kernel_sum_floor out
     state.counters["ceiling"] =
