@@ -457,6 +457,12 @@ std::vector<PlanItem> HybridSimulation::plan() const {
            << "), active width " << params_.active_width << ", boundary width "
            << params_.boundary_width << ", gap fill " << params_.gap_fill << ", deposit "
            << hybrid_deposit_name(params_.deposit);
+  if (params_.hold_fraction > 0.0) {
+    coupling << ", leaving cells held in gaps while " << params_.hold_fraction
+             << " x the thresholds hold them";
+  } else {
+    coupling << ", no hold of leaving cells";
+  }
   return {{"hybrid grid", grid.str()},
           {"hybrid particles", sph.str()},
           {"hybrid coupling", coupling.str()}};
