@@ -269,7 +269,10 @@ TEST_CASE("the hybrid with kernel deposit weights on Toro's five Riemann problem
 // 1000 us -1.38 / -1.38 % for -0.38 / -1.11 % (its rarefied interior was laid anew too); the
 // result hangs on both cut-offs (expansion 0.03: test 1 1.03e-2; 0.3: test 2 1.71e-2; by the
 // particles' mean volume m / rho alone, 1.43e-2 to 2.34e-2 for cut-offs of 2.6 to 2.8 times
-// the lattice's).
+// the lattice's). Demoting such cells to SPH boundary cells instead (active cells holding
+// fewer than 4 particles, a column, whose gas expands by more than 0.03-0.1 of max(|v|, c) per
+// cell, kept as boundary so the FVM carries them; an experiment, 25 Dec 2026, not kept): test 2
+// 1.56e-2, the others unchanged; with 6 particles or 0.3, 1.70e-2 to 2.11e-2.
 TEST_CASE("the hybrid on Toro's tests is more accurate than the FVM on its coarse grid",
           "[stability][hybrid][!mayfail]") {
   for (const ShockTube& t : k_toro) {
