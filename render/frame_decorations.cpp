@@ -61,13 +61,17 @@ void draw_legend(Image& image, const PixelRect& plot, const Font& font,
   int widest = 0;
   for (const auto& e : entries) widest = std::max(widest, text_width(font, e.label));
   // A column of entries in the plot's lower left; in a plot too low for it (a shock tube's
-  // strip), one row along the plot's bottom instead, so that it never covers the title.
+  // strip), one row: below the plot where the frame has room there (the strip's frame is
+  // mostly empty below it, and a row inside covered a third of the tube), else along the plot's
+  // bottom, so that it never covers the title.
   const int entry_width = pad + swatch + pad + widest + pad;
   const int column_height = pad + static_cast<int>(entries.size()) * row + pad / 2;
   const bool one_row = column_height > plot.height - 2 * pad;
   const int width = one_row ? static_cast<int>(entries.size()) * entry_width : entry_width;
   const int height = one_row ? pad + row + pad / 2 : column_height;
-  const int x = plot.x + pad, y = plot.y + plot.height - pad - height;
+  const bool below = one_row && plot.y + plot.height + pad + height <= image.height();
+  const int x = plot.x + (below ? 0 : pad);
+  const int y = below ? plot.y + plot.height + pad : plot.y + plot.height - pad - height;
   for (int yy = std::max(y, plot.y); yy < y + height; ++yy) {
     for (int xx = x; xx < x + width; ++xx) image.blend(xx, yy, {0, 0, 0, 255}, 0.6f);
   }

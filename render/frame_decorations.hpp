@@ -33,7 +33,9 @@ struct LegendEntry {
   Rgba colour;
 };
 
-/// A box of colour swatches with labels in the lower-left corner of the plot.
+/// A box of colour swatches with labels in the lower-left corner of the plot; for a plot too low
+/// for that column (a shock tube's strip), one row of them below the plot if the image has room
+/// there, else along the plot's bottom.
 void draw_legend(Image& image, const PixelRect& plot, const Font& font,
                  const std::vector<LegendEntry>& entries);
 

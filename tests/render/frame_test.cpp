@@ -1,8 +1,9 @@
 // Frames through OpenGL (OSMesa; EGL too when this build has it): known cell values give the
 // colour table's colours at the pixels over those cells, up the right way (row 0 of the PNG is
 // the top of the domain); a log scale; a zoomed view; a particle lands on its pixel in its
-// region colour; the title and colour bar put ink where they should; the same input gives the
-// same bytes; and a frame reads back from its PNG with its text chunks.
+// region colour; the title and colour bar put ink where they should; the particle legend stays
+// off a shock tube's strip; the same input gives the same bytes; and a frame reads back from its
+// PNG with its text chunks.
 #include <catch2/catch.hpp>
 
 #include "render/frame_decorations.hpp"
@@ -233,4 +234,46 @@ TEST_CASE("rendering is deterministic and frames keep their provenance", "[rende
   CHECK(back.image == a.image);
   REQUIRE(back.find_text("Title"));
   CHECK(back.find_text("Title")->find("t = 0.5") != std::string::npos);
+}
+
+TEST_CASE("the particle legend sits inside a tall plot and below a strip with room under it",
+          "[render]") {
+  const Font font = open_font(14);
+  const std::vector<LegendEntry> entries = {{"active", {250, 250, 250, 255}},
+                                            {"boundary", {0, 220, 255, 255}}};
+  auto swatch_rows = [](const Image& image) {
+    std::vector<int> rows;
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x) {
+        if (image.at(x, y) == Rgba{0, 220, 255, 255}) {
+          rows.push_back(y);
+          break;
+        }
+      }
+    }
+    return rows;
+  };
+  const PixelRect tall{10, 20, 380, 260};
+  Image a(400, 300, k_frame_background);
+  draw_legend(a, tall, font, entries);
+  REQUIRE(!swatch_rows(a).empty());
+  CHECK(swatch_rows(a).front() >= tall.y);
+  CHECK(swatch_rows(a).back() < tall.y + tall.height);
+  // A strip 20 pixels high: the row of entries goes under it, the strip keeps its pixels.
+  const PixelRect strip{10, 20, 380, 20};
+  Image b(400, 300, k_frame_background);
+  draw_legend(b, strip, font, entries);
+  REQUIRE(!swatch_rows(b).empty());
+  CHECK(swatch_rows(b).front() >= strip.y + strip.height);
+  int covered = 0;
+  for (int y = strip.y; y < strip.y + strip.height; ++y) {
+    for (int x = strip.x; x < strip.x + strip.width; ++x)
+      covered += !(b.at(x, y) == k_frame_background);
+  }
+  CHECK(covered == 0);
+  // With no room under the strip, along its bottom inside.
+  Image c(400, 42, k_frame_background);
+  draw_legend(c, strip, font, entries);
+  REQUIRE(!swatch_rows(c).empty());
+  CHECK(swatch_rows(c).back() < strip.y + strip.height);
 }
