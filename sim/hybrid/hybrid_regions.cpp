@@ -69,8 +69,11 @@ std::vector<std::int8_t> HybridSimulation::current_regions(long* held) const {
 // removed instead of 41,043, 50,014 at most (50,297), shock radius at 631 / 1000 us -0.70 / -1.46 %
 // (-0.38 / -1.11 %), peak density -15.3 / -6.3 % (-16.75 / -5.3 %). Thresholds of 0.098 and 0.102
 // instead of the scene's 0.1, without the hold, give -0.65 / -1.39 % and -0.36 / -0.90 %: the
-// radius with the hold lies just beyond that scatter, so the blast scenes keep hold_fraction = 0
-// (their figures as measured before the hold). Other fractions on the Sod case, with the first
+// radius with the hold lies just beyond that scatter; on the 10 kt quadrant (`blast compare
+// blast-10kt-quadrant`, the same override) the radius at 100 / 225 / 631 / 1000 us is -1.25 /
+// -0.58 / -0.65 / -0.47 % with the hold against -1.18 / -0.92 / -0.71 / -0.64 %, the peak
+// density at 1 ms -10.5 % against -14.2 %, 215,280 particles at most against 208,100. Mixed,
+// so the blast scenes keep hold_fraction = 0 (their figures as measured before the hold). Other fractions on the Sod case, with the first
 // rule: 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %, 0.8 1.4 / 1.9 / 2.7 % (32 particles
 // left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only cells that were active, 1.6 / 2.2 / 3.0 %.
 long HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) const {
