@@ -73,9 +73,10 @@ std::vector<std::int8_t> HybridSimulation::current_regions(long* held) const {
 // blast-10kt-quadrant`, the same override) the radius at 100 / 225 / 631 / 1000 us is -1.25 /
 // -0.58 / -0.65 / -0.47 % with the hold against -1.18 / -0.92 / -0.71 / -0.64 %, the peak
 // density at 1 ms -10.5 % against -14.2 %, 215,280 particles at most against 208,100. Mixed,
-// so the blast scenes keep hold_fraction = 0 (their figures as measured before the hold). Other fractions on the Sod case, with the first
-// rule: 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 / 1.15 / 1.90 %, 0.8 1.4 / 1.9 / 2.7 % (32 particles
-// left at the end), 0.9 2.5 / 3.4 / 5.1 %; holding only cells that were active, 1.6 / 2.2 / 3.0 %.
+// so the blast scenes keep hold_fraction = 0 (their figures as measured before the hold).
+// Other fractions on the Sod case, with the first rule: 0.6 0.82 / 1.10 / 1.83 %, 0.4 0.85 /
+// 1.15 / 1.90 %, 0.8 1.4 / 1.9 / 2.7 % (32 particles left at the end), 0.9 2.5 / 3.4 / 5.1 %;
+// holding only cells that were active, 1.6 / 2.2 / 3.0 %.
 long HybridSimulation::hold_leaving_cells(std::vector<std::int8_t>& region) const {
   if (!(params_.hold_fraction > 0.0) || region_.size() != region.size()) return 0;
   const GridGeometry& g = fvm_.geometry();
