@@ -47,6 +47,31 @@ Range value_range(const PlotRequest& r) {
   return {range.low - pad, range.high + pad};
 }
 
+/// The space around the plot's texts and boxes, pixels.
+int plot_pad(const Font& font) { return std::max(4, font.pixel_size() / 2); }
+
+/// The legend's entries (the labelled series) and its box: a line sample and a label per row.
+struct LegendLayout {
+  std::vector<const PlotSeries*> shown;
+  int sample = 0, row = 0, width = 0, height = 0;
+};
+
+LegendLayout legend_layout(const PlotRequest& r, const Font& font) {
+  const int pad = plot_pad(font);
+  LegendLayout l;
+  l.sample = 2 * font.pixel_size();
+  l.row = font.line_height() + 2;
+  int widest = 0;
+  for (const auto& s : r.series) {
+    if (s.label.empty()) continue;
+    l.shown.push_back(&s);
+    widest = std::max(widest, text_width(font, s.label));
+  }
+  l.width = pad + l.sample + pad + widest + pad;
+  l.height = pad + static_cast<int>(l.shown.size()) * l.row;
+  return l;
+}
+
 /// The plot with its legend at `outside` (LegendCorner::beside or below), or, for any other
 /// value, inside the plot in r.legend's corner (the emptiest for `best`); `corner_inside` (if
 /// given) takes the corner chosen inside and `legend_covers_ink` whether the legend's box there
@@ -68,20 +93,12 @@ Image render_plot(const PlotRequest& r, const Font& font, LegendCorner outside,
                                             : linear_ticks(y_range.low, y_range.high, 6);
   int y_label_width = 0;
   for (const Tick& t : y_ticks) y_label_width = std::max(y_label_width, text_width(font, t.label));
-  const int pad = std::max(4, font.pixel_size() / 2);
+  const int pad = plot_pad(font);
   const int tick = std::max(4, font.pixel_size() / 3);
-  // The legend's size: a line sample and the label of each labelled series.
-  std::vector<const PlotSeries*> shown;
-  int widest = 0;
-  for (const auto& s : r.series) {
-    if (s.label.empty()) continue;
-    shown.push_back(&s);
-    widest = std::max(widest, text_width(font, s.label));
-  }
-  const int sample = 2 * font.pixel_size();
-  const int row = font.line_height() + 2;
-  const int legend_width = pad + sample + pad + widest + pad;
-  const int legend_height = pad + static_cast<int>(shown.size()) * row;
+  const LegendLayout legend = legend_layout(r, font);
+  const std::vector<const PlotSeries*>& shown = legend.shown;
+  const int sample = legend.sample, row = legend.row;
+  const int legend_width = legend.width, legend_height = legend.height;
   const bool beside = outside == LegendCorner::beside && !shown.empty();
   const bool below = outside == LegendCorner::below && !shown.empty();
   const int left = pad + font.line_height() + pad + y_label_width + tick + 3;
@@ -250,11 +267,7 @@ Image draw_line_plot(const PlotRequest& r, const Font& font, LegendCorner* place
       if (placed) *placed = where;
       return inside;
     }
-    const int pad = std::max(4, font.pixel_size() / 2);
-    int widest = 0;
-    for (const auto& s : r.series) widest = std::max(widest, text_width(font, s.label));
-    const int legend_width = pad + 2 * font.pixel_size() + pad + widest + pad;
-    where = 4 * legend_width <= r.width ? LegendCorner::beside : LegendCorner::below;
+    where = 4 * legend_layout(r, font).width <= r.width ? LegendCorner::beside : LegendCorner::below;
   }
   if (placed) *placed = where;
   return render_plot(r, font, where, nullptr, nullptr);
